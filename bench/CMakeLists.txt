@@ -1,0 +1,3 @@
+add_executable(bench_thread_step thread_step_bench.cpp)
+target_link_libraries(bench_thread_step PRIVATE suturesim_engine benchmark::benchmark benchmark::benchmark_main)
+target_compile_options(bench_thread_step PRIVATE ${SUTURESIM_WARNINGS})

@@ -1,0 +1,14 @@
+# The physics library: no OpenGL, no window.
+add_library(suturesim_engine
+  math/so3.cpp
+  math/bezier.cpp
+  thread/beam_element.cpp
+  thread/length_constraint.cpp
+  thread/thread.cpp
+  solver/thread_solver.cpp
+  solver/world.cpp
+)
+target_include_directories(suturesim_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(suturesim_engine PUBLIC Eigen3::Eigen)
+target_compile_options(suturesim_engine PRIVATE ${SUTURESIM_WARNINGS})
+add_subdirectory(scene)

@@ -1,0 +1,298 @@
+#include "engine/solver/thread_solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/math/so3.h"
+#include "engine/thread/length_constraint.h"
+
+namespace engine {
+namespace {
+
+// Rigid constraints keep a compliance floor of this fraction of L / (E A): the KKT matrix stays
+// quasi-definite when constraints become dependent (a taut thread between two fixed ends), and
+// the stretch it allows is 1e-8 of the real one.
+constexpr Real kRigidComplianceFloor = 1e-8;
+
+}  // namespace
+
+void ThreadSolver::addGeometricStiffness(int segment, Real scale, const Mat12& curvature) {
+  // Compression buckles physically and is left out, keeping A positive definite.
+  if (!(scale > 0)) return;
+  A_.diag(segment).noalias() += scale * curvature.topLeftCorner<6, 6>();
+  A_.diag(segment + 1).noalias() += scale * curvature.bottomRightCorner<6, 6>();
+  A_.lower(segment).noalias() += scale * curvature.bottomLeftCorner<6, 6>();
+}
+
+void ThreadSolver::assemble(const Thread& thread, const WorldDef& world, Real t) {
+  const SolverSettings& s = world.solver;
+  const Real h = world.timeStep;
+  const Real tNext = t + h;
+  const auto& nodes = thread.nodes();
+  const int n = thread.nodeCount();
+  const int m = thread.segmentCount();
+
+  A_.resize(n);
+  b_.assign(n, Vec6::Zero());
+  prescribed_.assign(n, Vec6::Zero());
+  fixedMask_.assign(n, Vec6::Zero());
+
+  // Inertia and external forces: b = M v + h f_ext.
+  const Real massScale = 1 + h * s.dampingMass;
+  for (int i = 0; i < n; ++i) {
+    const ThreadNode& node = nodes[i];
+    const Mat3 R = node.q.toRotationMatrix();
+    const Mat3 J = R * node.inertia.asDiagonal() * R.transpose();
+    Mat6& D = A_.diag(i);
+    D.topLeftCorner<3, 3>() = massScale * node.mass * Mat3::Identity();
+    D.bottomRightCorner<3, 3>() = massScale * J;
+    b_[i].head<3>() = node.mass * (node.v + h * world.gravity);
+    b_[i].tail<3>() = J * node.w;
+    if (node.fixedPosition) fixedMask_[i].head<3>().setOnes();
+    if (node.fixedRotation) fixedMask_[i].tail<3>().setOnes();
+  }
+  for (const PointLoad& load : thread.loads()) {
+    const Real k = load.scale(tNext);
+    b_[load.node].head<3>() += h * k * load.force;
+    b_[load.node].tail<3>() += h * k * load.torque;
+  }
+  for (const Drive& drive : thread.drives()) {
+    fixedMask_[drive.node].head<3>().setOnes();
+    prescribed_[drive.node].head<3>() = (drive.position(tNext) - nodes[drive.node].x) / h;
+  }
+
+  // Elastic forces and stiffness (section 3.2.2), and the length constraint rows (section 3.3).
+  const Real stiffnessScale = h * s.dampingStiffness + h * h;
+  const bool constrained = thread.lengthConstraint() != LengthConstraintKind::None;
+  H_.resize(constrained ? m : 0);
+  axialForce_.resize(m);
+  rhs_.resize(H_.size());
+  reg_.resize(H_.size());
+  const Real floor = kRigidComplianceFloor / thread.material().axialStiffness();
+  for (int i = 0; i < m; ++i) {
+    const NodeFrame n0 = nodes[i].frame(), n1 = nodes[i + 1].frame();
+    const ThreadSegment& seg = thread.segments()[i];
+    const ElementForces ef = elementForces(seg.beam, n0, n1);
+    A_.diag(i).noalias() += stiffnessScale * ef.stiffness.topLeftCorner<6, 6>();
+    A_.diag(i + 1).noalias() += stiffnessScale * ef.stiffness.bottomRightCorner<6, 6>();
+    A_.lower(i).noalias() = stiffnessScale * ef.stiffness.bottomLeftCorner<6, 6>();
+    b_[i].noalias() += h * ef.force.head<6>();
+    b_[i + 1].noalias() += h * ef.force.tail<6>();
+    axialForce_[i] = ef.axialForce;
+    if (!constrained) {
+      // The beam's own axial force then carries the tension, and its geometric stiffness.
+      addGeometricStiffness(i, h * h * ef.axialForce, lengthCurvature(n0, n1, seg.beam.restLength));
+      continue;
+    }
+    const LengthConstraintRow row = thread.lengthConstraint() == LengthConstraintKind::Chord
+                                        ? chordConstraint(n0, n1)
+                                        : lengthConstraint(n0, n1, seg.beam.restLength);
+    H_[i] = row.H;
+    // Geometric stiffness of a taut constraint, with last step's tension.
+    if (seg.tension > 0) {
+      addGeometricStiffness(i, h * h * seg.tension,
+                            thread.lengthConstraint() == LengthConstraintKind::Chord
+                                ? chordCurvature(n0, n1)
+                                : lengthCurvature(n0, n1, seg.beam.restLength));
+    }
+    rhs_[i] = -s.stabilization * (row.length - seg.beam.restLength) / h;
+    reg_[i] = std::max(seg.compliance, floor * seg.beam.restLength) / (h * h);
+  }
+
+  // Prescribed velocities: move their columns to the right-hand sides, then pin the rows.
+  for (int j = 0; j < n; ++j) {
+    for (int d = 0; d < kNodeDofs; ++d) {
+      if (fixedMask_[j](d) == 0) continue;
+      const Real value = prescribed_[j](d);
+      b_[j] -= A_.diag(j).col(d) * value;
+      if (j + 1 < n) b_[j + 1] -= A_.lower(j).col(d) * value;
+      if (j > 0) b_[j - 1] -= A_.lower(j - 1).row(d).transpose() * value;
+      if (j < static_cast<int>(H_.size())) { rhs_[j] -= H_[j](d) * value; H_[j](d) = 0; }
+      if (j > 0 && j - 1 < static_cast<int>(H_.size())) {
+        rhs_[j - 1] -= H_[j - 1](6 + d) * value;
+        H_[j - 1](6 + d) = 0;
+      }
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int d = 0; d < kNodeDofs; ++d) {
+      if (fixedMask_[j](d) == 0) continue;
+      A_.diag(j).row(d).setZero();
+      A_.diag(j).col(d).setZero();
+      A_.diag(j)(d, d) = 1;
+      if (j + 1 < n) A_.lower(j).col(d).setZero();
+      if (j > 0) A_.lower(j - 1).row(d).setZero();
+      b_[j](d) = prescribed_[j](d);
+    }
+  }
+}
+
+bool ThreadSolver::freeVelocity(std::vector<Vec6>& vFree) {
+  if (!A_.factorize()) return false;
+  vFree = b_;
+  A_.solve(vFree);
+  return true;
+}
+
+bool ThreadSolver::solveDirect(const Thread& thread, Real h, ThreadStepResult& out) {
+  const int n = thread.nodeCount();
+  const int m = static_cast<int>(H_.size());
+  kkt_.resize(n);
+  kktX_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    auto& D = kkt_.diag(i);
+    D.topLeftCorner<6, 6>() = A_.diag(i);
+    kktX_[i].head<6>() = b_[i];
+    if (i < m) {
+      D.block<1, 6>(6, 0) = H_[i].head<6>();
+      D.block<6, 1>(0, 6) = H_[i].head<6>().transpose();
+      D(6, 6) = -reg_[i];
+      kktX_[i](6) = rhs_[i];
+    } else {
+      // No segment after this node: a decoupled dummy multiplier.
+      D.block<1, 6>(6, 0).setZero();
+      D.block<6, 1>(0, 6).setZero();
+      D(6, 6) = -1;
+      kktX_[i](6) = 0;
+    }
+    if (i + 1 < n) {
+      auto& L = kkt_.lower(i);
+      L.setZero();
+      L.topLeftCorner<6, 6>() = A_.lower(i);
+      if (i < m) L.block<6, 1>(0, 6) = H_[i].tail<6>().transpose();
+    }
+  }
+  if (!kkt_.factorize()) return false;
+  kkt_.solve(kktX_);
+
+  v_.resize(n);
+  mu_.resize(m);
+  for (int i = 0; i < n; ++i) v_[i] = kktX_[i].head<6>();
+  for (int i = 0; i < m; ++i) mu_[i] = kktX_[i](6);
+  out.iterations = 1;
+  (void)h;
+  return true;
+}
+
+bool ThreadSolver::solveGaussSeidel(const Thread& thread, const SolverSettings& s, Real h,
+                                    ThreadStepResult& out) {
+  const int n = thread.nodeCount();
+  const int m = static_cast<int>(H_.size());
+  if (!freeVelocity(vFree_)) return false;
+
+  // Delassus operator W = H A^-1 H^T + C/h^2, one column per constraint (eq. 3).
+  W_.setZero(m, m);
+  for (int j = 0; j < m; ++j) {
+    tmp_.assign(n, Vec6::Zero());
+    tmp_[j] = H_[j].head<6>().transpose();
+    tmp_[j + 1] = H_[j].tail<6>().transpose();
+    A_.solve(tmp_);
+    for (int i = 0; i < m; ++i) W_(i, j) = H_[i].head<6>().dot(tmp_[i]) + H_[i].tail<6>().dot(tmp_[i + 1]);
+    W_(j, j) += reg_[j];
+  }
+  VecX c(m);
+  for (int i = 0; i < m; ++i)
+    c(i) = H_[i].head<6>().dot(vFree_[i]) + H_[i].tail<6>().dot(vFree_[i + 1]) - rhs_[i];
+
+  // Gauss-Seidel, warm-started from the last step's tensions.
+  mu_.resize(m);
+  for (int i = 0; i < m; ++i) mu_[i] = h * thread.segments()[i].tension;
+  Eigen::Map<VecX> mu(mu_.data(), m);
+  int it = 0;
+  Real residual = m > 0 ? (W_ * mu - c).cwiseAbs().maxCoeff() : 0;
+  while (it < s.maxIterations && residual > s.tolerance) {
+    for (int i = 0; i < m; ++i) mu(i) += (c(i) - W_.row(i).dot(mu)) / W_(i, i);
+    ++it;
+    residual = (W_ * mu - c).cwiseAbs().maxCoeff();
+  }
+  out.iterations = it;
+
+  // Correction v = v* - A^-1 H^T mu (eq. 5).
+  tmp_.assign(n, Vec6::Zero());
+  for (int j = 0; j < m; ++j) {
+    tmp_[j] += H_[j].head<6>().transpose() * mu_[j];
+    tmp_[j + 1] += H_[j].tail<6>().transpose() * mu_[j];
+  }
+  A_.solve(tmp_);
+  v_.resize(n);
+  for (int i = 0; i < n; ++i) v_[i] = vFree_[i] - tmp_[i];
+  return true;
+}
+
+void ThreadSolver::projectLengths(Thread& thread) {
+  // Post-stabilisation (Cline and Pai 2003): one more solve with the factored KKT matrix,
+  // [A H^T; H -C'] [dq; nu] = [0; -Phi(q+)], moves the nodes back onto the rigid length
+  // constraints in the metric of A without touching the velocities, so the correction adds no
+  // energy. Compliant constraints keep their stretch.
+  const int n = thread.nodeCount();
+  const int m = static_cast<int>(H_.size());
+  auto& nodes = thread.nodes();
+  for (int i = 0; i < n; ++i) kktX_[i].setZero();
+  for (int i = 0; i < m; ++i) {
+    if (thread.segments()[i].compliance > 0) continue;
+    kktX_[i](6) = -(thread.segmentLength(i) - thread.restLength(i));
+  }
+  kkt_.solve(kktX_);
+  for (int i = 0; i < n; ++i) {
+    nodes[i].x += kktX_[i].head<3>();
+    nodes[i].q = (expQuat(kktX_[i].segment<3>(3)) * nodes[i].q).normalized();
+  }
+}
+
+ThreadStepResult ThreadSolver::step(Thread& thread, const WorldDef& world, Real t) {
+  const SolverSettings& s = world.solver;
+  const Real h = world.timeStep;
+  const int n = thread.nodeCount();
+  ThreadStepResult out;
+  assemble(thread, world, t);
+  const int m = static_cast<int>(H_.size());
+
+  bool ok;
+  if (m == 0) {
+    ok = freeVelocity(v_);
+    mu_.clear();
+    out.iterations = 1;
+  } else if (s.method == ConstraintSolver::Direct) {
+    ok = solveDirect(thread, h, out);
+    if (ok && s.constraintWork) ok = freeVelocity(vFree_);
+  } else {
+    ok = solveGaussSeidel(thread, s, h, out);
+  }
+  if (!ok) {
+    out.solverFailed = true;
+    return out;
+  }
+
+  // Tension, constraint work (section 3.5) and the residual of the linearised constraints.
+  auto& segments = thread.segments();
+  for (int i = 0; i < m; ++i) {
+    const Real Hv = H_[i].head<6>().dot(v_[i]) + H_[i].tail<6>().dot(v_[i + 1]);
+    out.residual = std::max(out.residual, std::abs(rhs_[i] - (Hv - reg_[i] * mu_[i])));
+    segments[i].tension = mu_[i] / h;
+    if (s.constraintWork) {
+      const Real HvFree = H_[i].head<6>().dot(vFree_[i]) + H_[i].tail<6>().dot(vFree_[i + 1]);
+      segments[i].work = std::abs(mu_[i] * (rhs_[i] - HvFree));
+    }
+  }
+  if (m == 0) {
+    for (int i = 0; i < thread.segmentCount(); ++i) {
+      segments[i].tension = axialForce_[i];
+      segments[i].work = 0;
+    }
+  }
+
+  // Integration, eq. 6: x+ = x + h v+, R+ = exp(h [w+]x) R.
+  auto& nodes = thread.nodes();
+  for (int i = 0; i < n; ++i) {
+    ThreadNode& node = nodes[i];
+    node.v = v_[i].head<3>();
+    node.w = v_[i].tail<3>();
+    node.x += h * node.v;
+    node.q = (expQuat(h * node.w) * node.q).normalized();
+    if (s.quasiStatic) node.v.setZero(), node.w.setZero();
+  }
+  if (s.method == ConstraintSolver::Direct && s.postStabilization && m > 0) projectLengths(thread);
+  return out;
+}
+
+}  // namespace engine

@@ -1,0 +1,155 @@
+#include "engine/thread/thread.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/math/so3.h"
+#include "engine/thread/length_constraint.h"
+
+namespace engine {
+namespace {
+
+int resolveNode(int node, int count) { return node < 0 ? count + node : node; }
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+}  // namespace
+
+Vec3 Drive::position(Real t) const {
+  if (t <= keyframes.front().time) return keyframes.front().position;
+  for (std::size_t k = 1; k < keyframes.size(); ++k) {
+    if (t <= keyframes[k].time) {
+      const Keyframe& a = keyframes[k - 1];
+      const Keyframe& b = keyframes[k];
+      const Real s = (t - a.time) / (b.time - a.time);
+      return (1 - s) * a.position + s * b.position;
+    }
+  }
+  return keyframes.back().position;
+}
+
+std::string validateThreadDef(const ThreadDef& d) {
+  const Material& m = d.material;
+  if (!(d.length > 0) || !std::isfinite(d.length)) return "thread length must be positive";
+  if (d.segments < 1) return "thread needs at least one segment";
+  if (!(m.diameter > 0)) return "material diameter must be positive";
+  if (!(m.collisionDiameter > 0)) return "material collision diameter must be positive";
+  if (!(m.youngModulus > 0)) return "material Young's modulus must be positive";
+  if (!(m.poissonRatio > -1 && m.poissonRatio < 0.5)) return "material Poisson ratio must be in (-1, 0.5)";
+  if (!(m.density > 0)) return "material density must be positive";
+  if (!(m.ruptureForce > 0)) return "material rupture force must be positive";
+  if (!finite(d.start) || !finite(d.direction) || d.direction.norm() < 1e-12)
+    return "thread direction must be a non-zero vector";
+  const int n = d.segments + 1;
+  auto badNode = [n](int node) { const int i = resolveNode(node, n); return i < 0 || i >= n; };
+  for (const Clamp& c : d.clamps)
+    if (badNode(c.node)) return "clamp node " + std::to_string(c.node) + " is not on the thread";
+  for (const PointLoad& l : d.loads) {
+    if (badNode(l.node)) return "load node " + std::to_string(l.node) + " is not on the thread";
+    if (!finite(l.force) || !finite(l.torque) || l.rampTime < 0) return "load values must be finite, ramp >= 0";
+  }
+  for (const PointMass& p : d.pointMasses) {
+    if (badNode(p.node)) return "point mass node " + std::to_string(p.node) + " is not on the thread";
+    if (!(p.mass >= 0)) return "point mass must be non-negative";
+  }
+  for (const Drive& dr : d.drives) {
+    if (badNode(dr.node)) return "drive node " + std::to_string(dr.node) + " is not on the thread";
+    if (dr.keyframes.empty()) return "a drive needs at least one keyframe";
+    for (std::size_t k = 1; k < dr.keyframes.size(); ++k)
+      if (!(dr.keyframes[k].time > dr.keyframes[k - 1].time)) return "drive keyframe times must increase";
+  }
+  return {};
+}
+
+Thread::Thread(const ThreadDef& d) : material_(d.material), lengthConstraint_(d.lengthConstraint) {
+  const int n = d.segments + 1;
+  const Real l = d.length / d.segments;
+  const Vec3 dir = d.direction.normalized();
+  const Mat3 R = alignRotation(Vec3::UnitX(), dir);
+  const Quat q(R);
+
+  // Lumped mass and cross-section inertia of half of each adjacent segment.
+  const Real rhoA = material_.linearDensity();
+  const Real rhoI = material_.density * material_.secondMoment();
+  const Real rhoJ = material_.density * material_.polarMoment();
+  nodes_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    ThreadNode& node = nodes_[i];
+    node.x = d.start + (l * i) * dir;
+    node.q = q;
+    const Real share = (i == 0 || i == n - 1) ? 0.5 * l : l;
+    node.mass = rhoA * share;
+    node.inertia = Vec3(rhoJ, rhoI, rhoI) * share;
+  }
+
+  // The rest shape is straight, so every element has the same rest data.
+  const bool axialInBeam = lengthConstraint_ == LengthConstraintKind::None;
+  const NodeFrame rest0{Vec3::Zero(), Mat3::Identity()};
+  const NodeFrame rest1{Vec3(l, 0, 0), Mat3::Identity()};
+  ThreadSegment seg;
+  seg.beam = BeamElement::make(material_, rest0, rest1, l, axialInBeam);
+  seg.compliance = d.compliant ? l / material_.axialStiffness() : 0;
+  segments_.assign(d.segments, seg);
+
+  for (const Clamp& c : d.clamps) {
+    ThreadNode& node = nodes_[resolveNode(c.node, n)];
+    node.fixedPosition |= c.position;
+    node.fixedRotation |= c.rotation;
+  }
+  for (const PointMass& p : d.pointMasses) nodes_[resolveNode(p.node, n)].mass += p.mass;
+  for (PointLoad load : d.loads) {
+    load.node = resolveNode(load.node, n);
+    loads_.push_back(load);
+  }
+  for (Drive drive : d.drives) {
+    drive.node = resolveNode(drive.node, n);
+    drives_.push_back(drive);
+  }
+}
+
+Real Thread::segmentLength(int i) const {
+  const NodeFrame a = nodes_[i].frame(), b = nodes_[i + 1].frame();
+  if (lengthConstraint_ == LengthConstraintKind::Chord) return (b.x - a.x).norm();
+  return segmentCurve(a, b, restLength(i)).length();
+}
+
+Real Thread::elasticEnergy() const {
+  Real e = 0;
+  for (int i = 0; i < segmentCount(); ++i) {
+    const ThreadSegment& s = segments_[i];
+    e += elementForces(s.beam, nodes_[i].frame(), nodes_[i + 1].frame()).energy;
+    e += 0.5 * s.compliance * s.tension * s.tension;
+  }
+  return e;
+}
+
+Thread Thread::splitAt(int segment) {
+  Thread tail;
+  tail.material_ = material_;
+  tail.lengthConstraint_ = lengthConstraint_;
+  const int first = segment + 1;
+  tail.nodes_.assign(nodes_.begin() + first, nodes_.end());
+  tail.segments_.assign(segments_.begin() + first, segments_.end());
+  nodes_.erase(nodes_.begin() + first, nodes_.end());
+  segments_.erase(segments_.begin() + segment, segments_.end());
+
+  // Node masses stay as they were: the cut segment's material goes with its two end nodes.
+  auto moveTo = [first](auto& from, auto& to) {
+    for (auto it = from.begin(); it != from.end();) {
+      if (it->node >= first) {
+        auto moved = *it;
+        moved.node -= first;
+        to.push_back(moved);
+        it = from.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  };
+  moveTo(loads_, tail.loads_);
+  moveTo(drives_, tail.drives_);
+  return tail;
+}
+
+}  // namespace engine

@@ -1,0 +1,13 @@
+include(GoogleTest)
+
+# suturesim_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with ctest.
+function(suturesim_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${SUTURESIM_WARNINGS})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(engine)
+add_subdirectory(app)

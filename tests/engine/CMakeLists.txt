@@ -1,0 +1,10 @@
+suturesim_test(engine_math_test
+  SOURCES math/so3_test.cpp math/bezier_test.cpp
+  LIBS suturesim_engine)
+suturesim_test(engine_thread_test
+  SOURCES thread/beam_element_test.cpp thread/length_constraint_test.cpp
+  LIBS suturesim_engine)
+suturesim_test(engine_solver_test
+  SOURCES solver/block_tridiagonal_test.cpp solver/statics_test.cpp solver/dynamics_test.cpp
+  LIBS suturesim_engine)
+add_subdirectory(scene)

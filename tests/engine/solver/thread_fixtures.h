@@ -1,0 +1,69 @@
+#pragma once
+// Materials and scene builders shared by the solver tests (values as in assets/materials.yaml).
+
+#include <algorithm>
+
+#include "engine/solver/world.h"
+
+namespace engine::test {
+
+inline Material vicryl30() {
+  Material m;
+  m.name = "vicryl-3-0";
+  m.diameter = m.collisionDiameter = 0.25e-3;
+  m.youngModulus = 7e9;
+  m.poissonRatio = 0.35;
+  m.density = 1530;
+  m.ruptureForce = 17.4;
+  return m;
+}
+
+inline Material paperVicryl30() {
+  Material m = vicryl30();
+  m.name = "paper-vicryl-3-0";
+  m.diameter = 1.5e-3;
+  m.collisionDiameter = 0.4e-3;
+  m.youngModulus = 3e9;
+  return m;
+}
+
+// A thread along +x from the origin, clamped in position and rotation at its first node.
+inline ThreadDef cantilever(const Material& m, Real length, int segments) {
+  ThreadDef d;
+  d.material = m;
+  d.length = length;
+  d.segments = segments;
+  d.clamps.push_back({0, true, true});
+  return d;
+}
+
+inline WorldDef quasiStatic(Real h = 1e-2) {
+  WorldDef w;
+  w.timeStep = h;
+  w.gravity.setZero();
+  w.solver.quasiStatic = true;
+  return w;
+}
+
+// Steps a quasi-static world until no node moves more than `tol` in a step; returns the number
+// of steps, or -1 when maxSteps were not enough.
+inline int relax(World& world, Real tol = 1e-13, int maxSteps = 5000) {
+  for (int s = 1; s <= maxSteps; ++s) {
+    Real moved = 0;
+    std::vector<Vec3> before;
+    for (const ThreadNode& n : world.threads()[0].nodes()) before.push_back(n.x);
+    world.step();
+    const auto& nodes = world.threads()[0].nodes();
+    for (std::size_t i = 0; i < nodes.size(); ++i) moved = std::max(moved, (nodes[i].x - before[i]).norm());
+    if (moved < tol) return s;
+  }
+  return -1;
+}
+
+inline Real totalLength(const Thread& t) {
+  Real l = 0;
+  for (int i = 0; i < t.segmentCount(); ++i) l += t.segmentLength(i);
+  return l;
+}
+
+}  // namespace engine::test
