@@ -15,6 +15,13 @@ if(SUTURESIM_WERROR)
   list(APPEND SUTURESIM_WARNINGS -Werror)
 endif()
 
+# Built and run on the same machine (a developer's or CI's): let Eigen use its vector units.
+option(SUTURESIM_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+if(SUTURESIM_NATIVE)
+  # AVX-512 stays off: GCC 12 warns falsely inside its own AVX-512 headers with Eigen.
+  add_compile_options(-march=native -mno-avx512f)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 

@@ -28,6 +28,6 @@ void BM_FreeThreadStep(benchmark::State& state, engine::ConstraintSolver method)
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_FreeThreadStep, direct, engine::ConstraintSolver::Direct)
-    ->RangeMultiplier(2)->Range(20, 320)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
+    ->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
 BENCHMARK_CAPTURE(BM_FreeThreadStep, gauss_seidel, engine::ConstraintSolver::GaussSeidel)
-    ->RangeMultiplier(2)->Range(20, 160)->Unit(benchmark::kMicrosecond);
+    ->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);

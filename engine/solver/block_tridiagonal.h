@@ -35,7 +35,8 @@ class BlockTridiagonal {
     coupling_.resize(lower_.size());
     for (int i = 0; i < n; ++i) {
       Block s = diag_[i];
-      if (i > 0) s.noalias() -= lower_[i - 1] * coupling_[i - 1];
+      // lazyProduct: a fixed-size loop, not the blocked GEMM path Eigen picks for B >= 7.
+      if (i > 0) s.noalias() -= lower_[i - 1].lazyProduct(coupling_[i - 1]);
       if (!factorBlock(s, factors_[i])) return false;
       if (i + 1 < n) {
         coupling_[i] = lower_[i].transpose();

@@ -19,7 +19,7 @@ struct SolverSettings {
   Real dampingStiffness = 0.0;  ///< Rayleigh damping beta [s]
   bool quasiStatic = false;   ///< zero the velocities after each step: relaxes to equilibrium
   bool postStabilization = true;  ///< direct solve: project positions back onto rigid lengths
-  bool constraintWork = true;  ///< compute the constraint work of section 3.5 (one more solve)
+  bool constraintWork = false;  ///< compute the constraint work of section 3.5 (one more solve)
 };
 
 struct WorldDef {

@@ -34,22 +34,48 @@ namespace engine {
 
 Mat12 lengthCurvature(const NodeFrame& n0, const NodeFrame& n1, Real restLength) {
   const CubicBezier c = segmentCurve(n0, n1, restLength);
-  const Mat3 armStart = -skew(c.p[1] - c.p[0]);  // dp1/dtheta0
-  const Mat3 armEnd = -skew(c.p[2] - c.p[3]);    // dp2/dtheta1
-  Mat12 K = Mat12::Zero();
+  const Mat3 arm0 = -skew(c.p[1] - c.p[0]);  // dp1/dtheta0
+  const Mat3 arm1 = -skew(c.p[2] - c.p[3]);  // dp2/dtheta1
+  // d p'(u)/dq = [a I, b arm0, g I, d arm1] with the Bernstein derivative weights; the Hessian of
+  // |p'(u)| in p' is (I - t t^T) / |p'|. Summed block by block over the Gauss points.
+  Mat3 P = Mat3::Zero(), PA0 = Mat3::Zero(), PA1 = Mat3::Zero();
+  Mat3 A0PA0 = Mat3::Zero(), A0PA1 = Mat3::Zero(), A1PA1 = Mat3::Zero();
+  Mat3 blocks[4][4];
+  for (auto& row : blocks)
+    for (Mat3& b : row) b.setZero();
   for (int k = 0; k < 4; ++k) {
     const Real u = GaussLegendre4::kNodes[k];
     const Vec3 t = c.tangent(u);
     const Real speed = t.norm();
     if (speed <= 0) continue;
+    const Vec3 unit = t / speed;
     const auto d = bernsteinDerivative(u);
-    Eigen::Matrix<Real, 3, 12> G;  // d p'(u) / dq
-    G.block<3, 3>(0, 0) = (d[0] + d[1]) * Mat3::Identity();
-    G.block<3, 3>(0, 3) = d[1] * armStart;
-    G.block<3, 3>(0, 6) = (d[2] + d[3]) * Mat3::Identity();
-    G.block<3, 3>(0, 9) = d[2] * armEnd;
-    const Row12 tG = (t / speed).transpose() * G;
-    K.noalias() += (GaussLegendre4::kWeights[k] / speed) * (G.transpose() * G - tG.transpose() * tG);
+    const Real s[4] = {d[0] + d[1], d[1], d[2] + d[3], d[2]};
+    const Real w = GaussLegendre4::kWeights[k] / speed;
+    P = w * (Mat3::Identity() - unit * unit.transpose());
+    PA0.noalias() = P * arm0;
+    PA1.noalias() = P * arm1;
+    A0PA0.noalias() = arm0.transpose() * PA0;
+    A0PA1.noalias() = arm0.transpose() * PA1;
+    A1PA1.noalias() = arm1.transpose() * PA1;
+    // Upper triangle of blocks, dof order [x0, theta0, x1, theta1].
+    blocks[0][0] += s[0] * s[0] * P;
+    blocks[0][1] += s[0] * s[1] * PA0;
+    blocks[0][2] += s[0] * s[2] * P;
+    blocks[0][3] += s[0] * s[3] * PA1;
+    blocks[1][1] += s[1] * s[1] * A0PA0;
+    blocks[1][2] += s[1] * s[2] * PA0.transpose();
+    blocks[1][3] += s[1] * s[3] * A0PA1;
+    blocks[2][2] += s[2] * s[2] * P;
+    blocks[2][3] += s[2] * s[3] * PA1;
+    blocks[3][3] += s[3] * s[3] * A1PA1;
+  }
+  Mat12 K;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i; j < 4; ++j) {
+      K.block<3, 3>(3 * i, 3 * j) = blocks[i][j];
+      if (j != i) K.block<3, 3>(3 * j, 3 * i) = blocks[i][j].transpose();
+    }
   }
   return K;
 }
