@@ -52,19 +52,17 @@ Mat3 interpolateRotation(const Mat3& R0, const Mat3& R1, Real t) {
   return R0 * expSO3(t * logSO3(R0.transpose() * R1));
 }
 
-Mat3 alignRotation(const Vec3& a, const Vec3& b) {
-  const Vec3 axis = a.cross(b);
-  const Real s = axis.norm();
-  const Real c = a.dot(b);
-  if (s < 1e-12) {
-    if (c > 0) return Mat3::Identity();
-    // Antiparallel: half turn about any axis orthogonal to a.
-    const Vec3 p = a.unitOrthogonal();
-    return 2 * p * p.transpose() - Mat3::Identity();
-  }
-  return expSO3(axis * (std::atan2(s, c) / s));
-}
+Mat3 alignRotation(const Vec3& a, const Vec3& b) { return alignQuat(a, b).toRotationMatrix(); }
 
-Mat3 orthonormalize(const Mat3& R) { return Quat(R).normalized().toRotationMatrix(); }
+Quat alignQuat(const Vec3& a, const Vec3& b) {
+  // Half-way quaternion (1 + a.b, a x b), normalised: no trigonometry.
+  const Real c = a.dot(b);
+  if (c < -1 + 1e-12) {
+    const Vec3 p = a.unitOrthogonal();
+    return Quat(0, p.x(), p.y(), p.z());
+  }
+  const Vec3 axis = a.cross(b);
+  return Quat(1 + c, axis.x(), axis.y(), axis.z()).normalized();
+}
 
 }  // namespace engine

@@ -21,8 +21,6 @@ Mat3 interpolateRotation(const Mat3& R0, const Mat3& R1, Real t);
 
 // The smallest rotation taking unit vector a onto unit vector b.
 Mat3 alignRotation(const Vec3& a, const Vec3& b);
-
-// Gram-Schmidt re-orthonormalisation, to keep accumulated rotations in SO(3).
-Mat3 orthonormalize(const Mat3& R);
+Quat alignQuat(const Vec3& a, const Vec3& b);
 
 }  // namespace engine

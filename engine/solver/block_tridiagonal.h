@@ -86,6 +86,7 @@ class BlockTridiagonal {
   template <typename Rhs>
   static void solveBlock(const Block& f, Rhs& x) {
     for (int c = 0; c < x.cols(); ++c) {
+      if (x.col(c).isZero(0)) continue;  // e.g. the multiplier column of the thread's KKT blocks
       for (int i = 1; i < B; ++i)
         for (int k = 0; k < i; ++k) x(i, c) -= f(i, k) * x(k, c);
       for (int i = 0; i < B; ++i) x(i, c) /= f(i, i);

@@ -16,14 +16,6 @@ constexpr Real kRigidComplianceFloor = 1e-8;
 
 }  // namespace
 
-void ThreadSolver::addGeometricStiffness(int segment, Real scale, const Mat12& curvature) {
-  // Compression buckles physically and is left out, keeping A positive definite.
-  if (!(scale > 0)) return;
-  A_.diag(segment).noalias() += scale * curvature.topLeftCorner<6, 6>();
-  A_.diag(segment + 1).noalias() += scale * curvature.bottomRightCorner<6, 6>();
-  A_.lower(segment).noalias() += scale * curvature.bottomLeftCorner<6, 6>();
-}
-
 void ThreadSolver::assemble(const Thread& thread, const WorldDef& world, Real t) {
   const SolverSettings& s = world.solver;
   const Real h = world.timeStep;
@@ -79,22 +71,20 @@ void ThreadSolver::assemble(const Thread& thread, const WorldDef& world, Real t)
     b_[i].noalias() += h * ef.force.head<6>();
     b_[i + 1].noalias() += h * ef.force.tail<6>();
     axialForce_[i] = ef.axialForce;
-    if (!constrained) {
-      // The beam's own axial force then carries the tension, and its geometric stiffness.
-      addGeometricStiffness(i, h * h * ef.axialForce, lengthCurvature(n0, n1, seg.beam.restLength));
-      continue;
-    }
+    // Geometric stiffness of a taut segment with last step's tension; compression buckles
+    // physically and is left out, keeping A positive definite.
+    const Real tension = constrained ? seg.tension : ef.axialForce;
+    Mat12* curvature = tension > 0 ? &curvature_ : nullptr;
     const LengthConstraintRow row = thread.lengthConstraint() == LengthConstraintKind::Chord
-                                        ? chordConstraint(n0, n1)
-                                        : lengthConstraint(n0, n1, seg.beam.restLength);
-    H_[i] = row.H;
-    // Geometric stiffness of a taut constraint, with last step's tension.
-    if (seg.tension > 0) {
-      addGeometricStiffness(i, h * h * seg.tension,
-                            thread.lengthConstraint() == LengthConstraintKind::Chord
-                                ? chordCurvature(n0, n1)
-                                : lengthCurvature(n0, n1, seg.beam.restLength));
+                                        ? chordConstraint(n0, n1, curvature)
+                                        : lengthConstraint(n0, n1, seg.beam.restLength, curvature);
+    if (curvature) {
+      A_.diag(i).noalias() += (h * h * tension) * curvature_.topLeftCorner<6, 6>();
+      A_.diag(i + 1).noalias() += (h * h * tension) * curvature_.bottomRightCorner<6, 6>();
+      A_.lower(i).noalias() += (h * h * tension) * curvature_.bottomLeftCorner<6, 6>();
     }
+    if (!constrained) continue;  // the beam's axial force then carries the tension
+    H_[i] = row.H;
     rhs_[i] = -s.stabilization * (row.length - seg.beam.restLength) / h;
     reg_[i] = std::max(seg.compliance, floor * seg.beam.restLength) / (h * h);
   }

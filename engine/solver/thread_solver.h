@@ -32,15 +32,13 @@ class ThreadSolver {
   bool solveGaussSeidel(const Thread& thread, const SolverSettings& s, Real h, ThreadStepResult& out);
   bool freeVelocity(std::vector<Vec6>& vFree);
   void projectLengths(Thread& thread);
-  // A += scale * curvature on the blocks of `segment`, for scale > 0: the geometric stiffness
-  // T d2L/dq2 of a taut segment (see lengthCurvature).
-  void addGeometricStiffness(int segment, Real scale, const Mat12& curvature);
 
   // Per-step assembly, kept between steps to avoid allocations.
   BlockTridiagonal<kNodeDofs> A_;
   std::vector<Vec6> b_;
   std::vector<Row12> H_;         // length constraint rows
   std::vector<Real> rhs_;        // -stabilization Phi / h, minus prescribed-velocity terms
+  Mat12 curvature_;
   std::vector<Real> axialForce_;  // beam axial force per segment [N]
   std::vector<Real> reg_;        // C / h^2, with a small floor for rigid constraints
   std::vector<Vec6> prescribed_;  // velocity of fixed dofs

@@ -31,13 +31,13 @@ StepReport World::step() {
   const int threadCount = static_cast<int>(threads_.size());
   for (int k = 0; k < threadCount; ++k) {
     Thread& thread = threads_[k];
-    const std::vector<ThreadNode> before = thread.nodes();
+    before_ = thread.nodes();
     const ThreadStepResult r = solver_.step(thread, def_, time_);
     report.iterations = std::max(report.iterations, r.iterations);
     report.solverFailed |= r.solverFailed;
     if (!r.solverFailed && !stateFinite(thread)) {
       // Keep the last good state; the caller decides what to do about it.
-      thread.nodes() = before;
+      thread.nodes() = before_;
       for (ThreadSegment& s : thread.segments()) s.tension = s.work = 0;
       ++report.nanCount;
       report.diverged = true;

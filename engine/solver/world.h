@@ -44,6 +44,7 @@ class World {
   std::vector<Thread> threads_;
   std::vector<BreakEvent> breakEvents_;
   ThreadSolver solver_;
+  std::vector<ThreadNode> before_;  // state before the thread's step, restored on NaN
   Real time_ = 0;
   std::int64_t steps_ = 0;
 };

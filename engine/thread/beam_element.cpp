@@ -49,9 +49,13 @@ CubicBezier segmentCurve(const NodeFrame& n0, const NodeFrame& n1, Real restLeng
 
 NodeFrame corotationalFrame(const CubicBezier& curve, const NodeFrame& n0, const NodeFrame& n1) {
   const Vec3 t = curve.tangent(0.5).normalized();
-  const Mat3 R0 = alignRotation(n0.R.col(0), t) * n0.R;
-  const Mat3 R1 = alignRotation(n1.R.col(0), t) * n1.R;
-  return NodeFrame{curve.position(0.5), interpolateRotation(R0, R1, 0.5)};
+  // R'_i = R_theta_i R_i aligns each node's axis with t; R_F is halfway on the geodesic between
+  // them, R'_0 exp(0.5 log(R'_0^T R'_1)), which for unit quaternions is their normalised sum.
+  const Quat q0 = alignQuat(n0.R.col(0), t) * Quat(n0.R);
+  Quat q1 = alignQuat(n1.R.col(0), t) * Quat(n1.R);
+  if (q0.dot(q1) < 0) q1.coeffs() = -q1.coeffs();
+  const Quat half = Quat(q0.coeffs() + q1.coeffs()).normalized();
+  return NodeFrame{curve.position(0.5), half.toRotationMatrix()};
 }
 
 Vec12 localCoordinates(const NodeFrame& F, const NodeFrame& n0, const NodeFrame& n1) {
@@ -71,6 +75,17 @@ BeamElement BeamElement::make(const Material& material, const NodeFrame& rest0,
   const CubicBezier curve = segmentCurve(rest0, rest1, restLength);
   e.restLocal = localCoordinates(corotationalFrame(curve, rest0, rest1), rest0, rest1);
   e.stiffness = timoshenkoStiffness(material, restLength, withAxial);
+  e.axisymmetric = true;
+  for (int a = 0; a < 4; ++a) {
+    for (int b = 0; b < 4; ++b) {
+      const Mat3 block = e.stiffness.block<3, 3>(3 * a, 3 * b);
+      const Vec3 form(block(1, 1), block(0, 0) - block(1, 1), block(2, 1));
+      const Vec3 x = Vec3::UnitX();
+      const Mat3 rebuilt = form(0) * Mat3::Identity() + form(1) * x * x.transpose() + form(2) * skew(x);
+      e.axisymmetric &= (rebuilt - block).norm() <= 1e-12 * e.stiffness.norm();
+      e.blockForm[4 * a + b] = form;
+    }
+  }
   return e;
 }
 
@@ -85,10 +100,17 @@ ElementForces elementForces(const BeamElement& e, const NodeFrame& n0, const Nod
   out.axialForce = fLocal(6);
   for (int a = 0; a < 4; ++a) out.force.segment<3>(3 * a) = -F.R * fLocal.segment<3>(3 * a);
   // K = T K_e T^T with T = blockdiag(R_F x 4), block by block.
+  const Vec3 t = F.R.col(0);
+  const Mat3 tt = t * t.transpose(), tx = skew(t);
   for (int a = 0; a < 4; ++a) {
     for (int b = 0; b < 4; ++b) {
-      out.stiffness.block<3, 3>(3 * a, 3 * b) =
-          F.R * e.stiffness.block<3, 3>(3 * a, 3 * b) * F.R.transpose();
+      auto block = out.stiffness.block<3, 3>(3 * a, 3 * b);
+      if (e.axisymmetric) {
+        const Vec3& f = e.blockForm[4 * a + b];
+        block = f(0) * Mat3::Identity() + f(1) * tt + f(2) * tx;
+      } else {
+        block = F.R * e.stiffness.block<3, 3>(3 * a, 3 * b) * F.R.transpose();
+      }
     }
   }
   return out;

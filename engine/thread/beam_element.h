@@ -3,6 +3,8 @@
 // Degrees of freedom per node: position x and a world-frame rotation increment theta, applied as
 // R <- exp([theta]x) R; the 12 element dofs are [x0, theta0, x1, theta1].
 
+#include <array>
+
 #include "engine/math/bezier.h"
 #include "engine/math/types.h"
 #include "engine/thread/material.h"
@@ -34,6 +36,10 @@ struct BeamElement {
   Real restLength = 0;  ///< l [m]
   Vec12 restLocal;      ///< u-bar, eq. 10
   Mat12 stiffness;      ///< K_e in the local frame
+  // For a round section each 3x3 block of K_e is a I + b e_x e_x^T + c [e_x]x, so in the world
+  // frame it is a I + b t t^T + c [t]x with t = R_F e_x: cheaper than R_F K_e R_F^T.
+  std::array<Vec3, 16> blockForm;  ///< (a, b, c) per block, row-major over the 4x4 blocks
+  bool axisymmetric = false;       ///< every block has that form
 
   static BeamElement make(const Material& material, const NodeFrame& rest0, const NodeFrame& rest1,
                           Real restLength, bool withAxial);

@@ -77,6 +77,21 @@ TEST(CorotationalElement, ForcesAreFrameIndifferent) {
   }
 }
 
+// The fast world-frame stiffness (a I + b t t^T + c [t]x per block) equals R_F K_e R_F^T.
+TEST(CorotationalElement, AxisymmetricStiffnessEqualsFullTransform) {
+  std::mt19937 rng(26);
+  const Real l = 4e-3;
+  BeamElement fast = BeamElement::make(rod(), {Vec3::Zero(), Mat3::Identity()}, {Vec3(l, 0, 0), Mat3::Identity()}, l, true);
+  ASSERT_TRUE(fast.axisymmetric);
+  BeamElement full = fast;
+  full.axisymmetric = false;
+  for (int trial = 0; trial < 10; ++trial) {
+    const auto [n0, n1] = test::randomSegment(rng, l, 0.1, 0.3);
+    const Mat12 a = elementForces(fast, n0, n1).stiffness, b = elementForces(full, n0, n1).stiffness;
+    EXPECT_LT((a - b).norm(), 1e-12 * b.norm());
+  }
+}
+
 TEST(CorotationalElement, RestConfigurationIsStressFreeInAnyPose) {
   std::mt19937 rng(22);
   const Real l = 4e-3;

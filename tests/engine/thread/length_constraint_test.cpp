@@ -9,6 +9,18 @@
 namespace engine {
 namespace {
 
+Mat12 lengthCurvature(const NodeFrame& n0, const NodeFrame& n1, Real l) {
+  Mat12 K;
+  lengthConstraint(n0, n1, l, &K);
+  return K;
+}
+
+Mat12 chordCurvature(const NodeFrame& n0, const NodeFrame& n1) {
+  Mat12 K;
+  chordConstraint(n0, n1, &K);
+  return K;
+}
+
 // The full 1x12 Jacobian of eq. 13 against central differences of the Bezier length, over node
 // positions and (left) rotation increments, on bent and twisted segments.
 TEST(LengthConstraint, JacobianMatchesFiniteDifferences) {
@@ -39,7 +51,7 @@ TEST(LengthConstraint, StraightSegmentHasChordLengthAndAxialJacobian) {
   EXPECT_LT((row.H - expected).norm(), 1e-12);
 }
 
-// On straight segments (stretched or not, any pose) lengthCurvature is the whole Hessian of the
+// On straight segments (stretched or not, any pose) the curvature is the whole Hessian of the
 // length: compare with central differences of the Jacobian. On bent ones it stays positive
 // semi-definite.
 TEST(LengthConstraint, CurvatureMatchesFiniteDifferenceOfJacobianOnStraightSegments) {
