@@ -7,6 +7,7 @@ add_library(suturesim_engine
   thread/thread.cpp
   solver/thread_solver.cpp
   solver/world.cpp
+  collision/closest_point.cpp
 )
 target_include_directories(suturesim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suturesim_engine PUBLIC Eigen3::Eigen)
