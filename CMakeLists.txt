@@ -24,6 +24,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(app)

@@ -7,9 +7,14 @@ add_library(suturesim_engine
   thread/thread.cpp
   solver/thread_solver.cpp
   solver/world.cpp
+  solver/gauss_seidel.cpp
   collision/closest_point.cpp
+  collision/contact.cpp
+  collision/segment_bvh.cpp
+  collision/shape.cpp
+  collision/triangle_mesh.cpp
 )
 target_include_directories(suturesim_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(suturesim_engine PUBLIC Eigen3::Eigen)
+target_link_libraries(suturesim_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
 target_compile_options(suturesim_engine PRIVATE ${SUTURESIM_WARNINGS})
 add_subdirectory(scene)

@@ -8,7 +8,7 @@ SUTURESIM_BUILD="${SUTURESIM_BUILD:-$SUTURESIM_ROOT/build}"
 
 suturesim_packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
+  libeigen3-dev libyaml-cpp-dev libassimp-dev libgtest-dev libbenchmark-dev
 )
 
 suturesim_install_packages() {

@@ -46,8 +46,10 @@ class BlockTridiagonal {
     return true;
   }
 
-  // Solves in place; x holds the right-hand side on entry.
-  void solve(std::vector<Vec>& x) const {
+  // Solves in place; x holds the right-hand side on entry, one B-row block per entry (a vector,
+  // or a matrix of B rows for several right-hand sides at once).
+  template <typename Rhs>
+  void solve(std::vector<Rhs>& x) const {
     const int n = size();
     for (int i = 1; i < n; ++i) x[i].noalias() -= coupling_[i - 1].transpose() * x[i - 1];
     for (int i = 0; i < n; ++i) solveBlock(factors_[i], x[i]);

@@ -1,6 +1,7 @@
 #pragma once
 // Settings of the time step and the constraint solver.
 
+#include "engine/collision/contact.h"
 #include "engine/math/types.h"
 
 namespace engine {
@@ -12,7 +13,7 @@ enum class ConstraintSolver {
 
 struct SolverSettings {
   ConstraintSolver method = ConstraintSolver::Direct;
-  int maxIterations = 200;    ///< Gauss-Seidel sweeps per step
+  int maxIterations = 200;    ///< Gauss-Seidel sweeps per step (length rows and contacts)
   Real tolerance = 1e-9;      ///< Gauss-Seidel stops below this constraint residual [m/s]
   Real stabilization = 1.0;   ///< fraction of the length error Phi corrected per step, eq. 3
   Real dampingMass = 0.0;     ///< Rayleigh damping alpha: D = alpha M + beta K [1/s]
@@ -26,6 +27,7 @@ struct WorldDef {
   Real timeStep = 1e-3;  ///< h [s]
   Vec3 gravity = Vec3(0, 0, -9.81);  ///< [m/s^2]
   SolverSettings solver;
+  ContactSettings contact;
 };
 
 }  // namespace engine

@@ -36,6 +36,7 @@ void ThreadSolver::assemble(const Thread& thread, const WorldDef& world, Real t)
     const Mat3 R = node.q.toRotationMatrix();
     const Mat3 J = R * node.inertia.asDiagonal() * R.transpose();
     Mat6& D = A_.diag(i);
+    D.setZero();
     D.topLeftCorner<3, 3>() = massScale * node.mass * Mat3::Identity();
     D.bottomRightCorner<3, 3>() = massScale * J;
     b_[i].head<3>() = node.mass * (node.v + h * world.gravity);
@@ -117,16 +118,38 @@ void ThreadSolver::assemble(const Thread& thread, const WorldDef& world, Real t)
   }
 }
 
-bool ThreadSolver::freeVelocity(std::vector<Vec6>& vFree) {
-  if (!A_.factorize()) return false;
-  vFree = b_;
-  A_.solve(vFree);
-  return true;
-}
-
-bool ThreadSolver::solveDirect(const Thread& thread, Real h, ThreadStepResult& out) {
+bool ThreadSolver::prepare(const Thread& thread, const WorldDef& world, Real t, int threadIndex) {
+  const SolverSettings& s = world.solver;
+  threadIndex_ = threadIndex;
+  assemble(thread, world, t);
   const int n = thread.nodeCount();
   const int m = static_cast<int>(H_.size());
+  useKkt_ = s.method == ConstraintSolver::Direct && m > 0;
+  lengthRows_.clear();
+  v0_.resize(n);
+  mu0_.assign(m, 0);
+
+  // The free velocity v* = A^-1 b: the base of the Gauss-Seidel solver, and for the constraint
+  // work of section 3.5.
+  if (!useKkt_ || s.constraintWork) {
+    if (!A_.factorize()) return false;
+    vFree_ = b_;
+    A_.solve(vFree_);
+  }
+  if (!useKkt_) {
+    v0_ = vFree_;
+    for (int i = 0; i < m; ++i) {
+      LengthRow row;
+      row.first = {threadIndex, i, H_[i].head<6>().transpose()};
+      row.second = {threadIndex, i + 1, H_[i].tail<6>().transpose()};
+      row.rhs = rhs_[i];
+      row.reg = reg_[i];
+      lengthRows_.push_back(row);
+    }
+    return true;
+  }
+
+  // [A H^T; H -C/h^2] [v; mu] = [b; r] in the interleaved order, mu = -h lambda.
   kkt_.resize(n);
   kktX_.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -154,59 +177,37 @@ bool ThreadSolver::solveDirect(const Thread& thread, Real h, ThreadStepResult& o
   }
   if (!kkt_.factorize()) return false;
   kkt_.solve(kktX_);
-
-  v_.resize(n);
-  mu_.resize(m);
-  for (int i = 0; i < n; ++i) v_[i] = kktX_[i].head<6>();
-  for (int i = 0; i < m; ++i) mu_[i] = kktX_[i](6);
-  out.iterations = 1;
-  (void)h;
+  for (int i = 0; i < n; ++i) v0_[i] = kktX_[i].head<6>();
+  for (int i = 0; i < m; ++i) mu0_[i] = kktX_[i](6);
   return true;
 }
 
-bool ThreadSolver::solveGaussSeidel(const Thread& thread, const SolverSettings& s, Real h,
-                                    ThreadStepResult& out) {
-  const int n = thread.nodeCount();
-  const int m = static_cast<int>(H_.size());
-  if (!freeVelocity(vFree_)) return false;
-
-  // Delassus operator W = H A^-1 H^T + C/h^2, one column per constraint (eq. 3).
-  W_.setZero(m, m);
-  for (int j = 0; j < m; ++j) {
-    tmp_.assign(n, Vec6::Zero());
-    tmp_[j] = H_[j].head<6>().transpose();
-    tmp_[j + 1] = H_[j].tail<6>().transpose();
-    A_.solve(tmp_);
-    for (int i = 0; i < m; ++i) W_(i, j) = H_[i].head<6>().dot(tmp_[i]) + H_[i].tail<6>().dot(tmp_[i + 1]);
-    W_(j, j) += reg_[j];
+void ThreadSolver::responses(const std::vector<std::vector<RowEntry>>& columns,
+                             std::vector<Eigen::Matrix<Real, 6, Eigen::Dynamic>>& dv, MatX& dmu) {
+  const int n = static_cast<int>(v0_.size());
+  const int k = static_cast<int>(columns.size());
+  const int m = static_cast<int>(mu0_.size());
+  dv.resize(n);
+  // Impulses on prescribed dofs do not move them: their rows of A are pinned.
+  auto masked = [this](const RowEntry& e) { return Vec6(e.J.cwiseProduct(Vec6::Ones() - fixedMask_[e.node])); };
+  if (useKkt_) {
+    kktMulti_.resize(n);
+    for (auto& x : kktMulti_) x.setZero(kKktBlock, k);
+    for (int c = 0; c < k; ++c)
+      for (const RowEntry& e : columns[c]) kktMulti_[e.node].col(c).head<6>() += masked(e);
+    kkt_.solve(kktMulti_);
+    dmu.resize(m, k);
+    for (int i = 0; i < n; ++i) dv[i] = kktMulti_[i].topRows<6>();
+    for (int i = 0; i < m; ++i) dmu.row(i) = kktMulti_[i].row(6);
+  } else {
+    aMulti_.resize(n);
+    for (auto& x : aMulti_) x.setZero(kNodeDofs, k);
+    for (int c = 0; c < k; ++c)
+      for (const RowEntry& e : columns[c]) aMulti_[e.node].col(c) += masked(e);
+    A_.solve(aMulti_);
+    for (int i = 0; i < n; ++i) dv[i] = aMulti_[i];
+    dmu.resize(0, k);
   }
-  VecX c(m);
-  for (int i = 0; i < m; ++i)
-    c(i) = H_[i].head<6>().dot(vFree_[i]) + H_[i].tail<6>().dot(vFree_[i + 1]) - rhs_[i];
-
-  // Gauss-Seidel, warm-started from the last step's tensions.
-  mu_.resize(m);
-  for (int i = 0; i < m; ++i) mu_[i] = h * thread.segments()[i].tension;
-  Eigen::Map<VecX> mu(mu_.data(), m);
-  int it = 0;
-  Real residual = m > 0 ? (W_ * mu - c).cwiseAbs().maxCoeff() : 0;
-  while (it < s.maxIterations && residual > s.tolerance) {
-    for (int i = 0; i < m; ++i) mu(i) += (c(i) - W_.row(i).dot(mu)) / W_(i, i);
-    ++it;
-    residual = (W_ * mu - c).cwiseAbs().maxCoeff();
-  }
-  out.iterations = it;
-
-  // Correction v = v* - A^-1 H^T mu (eq. 5).
-  tmp_.assign(n, Vec6::Zero());
-  for (int j = 0; j < m; ++j) {
-    tmp_[j] += H_[j].head<6>().transpose() * mu_[j];
-    tmp_[j + 1] += H_[j].tail<6>().transpose() * mu_[j];
-  }
-  A_.solve(tmp_);
-  v_.resize(n);
-  for (int i = 0; i < n; ++i) v_[i] = vFree_[i] - tmp_[i];
-  return true;
 }
 
 void ThreadSolver::projectLengths(Thread& thread) {
@@ -229,39 +230,33 @@ void ThreadSolver::projectLengths(Thread& thread) {
   }
 }
 
-ThreadStepResult ThreadSolver::step(Thread& thread, const WorldDef& world, Real t) {
+ThreadStepResult ThreadSolver::finish(Thread& thread, const WorldDef& world, const std::vector<Vec6>& dv,
+                                      const std::vector<Real>& dmu, const std::vector<Real>& lengthImpulse) {
   const SolverSettings& s = world.solver;
   const Real h = world.timeStep;
   const int n = thread.nodeCount();
-  ThreadStepResult out;
-  assemble(thread, world, t);
   const int m = static_cast<int>(H_.size());
+  ThreadStepResult out;
 
-  bool ok;
-  if (m == 0) {
-    ok = freeVelocity(v_);
-    mu_.clear();
-    out.iterations = 1;
-  } else if (s.method == ConstraintSolver::Direct) {
-    ok = solveDirect(thread, h, out);
-    if (ok && s.constraintWork) ok = freeVelocity(vFree_);
-  } else {
-    ok = solveGaussSeidel(thread, s, h, out);
-  }
-  if (!ok) {
-    out.solverFailed = true;
-    return out;
-  }
+  std::vector<Vec6>& v = v0_;
+  if (!dv.empty())
+    for (int i = 0; i < n; ++i) v[i] += dv[i];
+  std::vector<Real>& mu = mu0_;
+  if (useKkt_ && !dmu.empty())
+    for (int i = 0; i < m; ++i) mu[i] += dmu[i];
+  if (!useKkt_)
+    for (int i = 0; i < m; ++i) mu[i] = i < static_cast<int>(lengthImpulse.size()) ? -lengthImpulse[i] : 0;
 
   // Tension, constraint work (section 3.5) and the residual of the linearised constraints.
   auto& segments = thread.segments();
   for (int i = 0; i < m; ++i) {
-    const Real Hv = H_[i].head<6>().dot(v_[i]) + H_[i].tail<6>().dot(v_[i + 1]);
-    out.residual = std::max(out.residual, std::abs(rhs_[i] - (Hv - reg_[i] * mu_[i])));
-    segments[i].tension = mu_[i] / h;
+    const Real Hv = H_[i].head<6>().dot(v[i]) + H_[i].tail<6>().dot(v[i + 1]);
+    out.residual = std::max(out.residual, std::abs(rhs_[i] - (Hv - reg_[i] * mu[i])));
+    segments[i].tension = mu[i] / h;
+    segments[i].work = 0;
     if (s.constraintWork) {
       const Real HvFree = H_[i].head<6>().dot(vFree_[i]) + H_[i].tail<6>().dot(vFree_[i + 1]);
-      segments[i].work = std::abs(mu_[i] * (rhs_[i] - HvFree));
+      segments[i].work = std::abs(mu[i] * (rhs_[i] - HvFree));
     }
   }
   if (m == 0) {
@@ -275,13 +270,13 @@ ThreadStepResult ThreadSolver::step(Thread& thread, const WorldDef& world, Real 
   auto& nodes = thread.nodes();
   for (int i = 0; i < n; ++i) {
     ThreadNode& node = nodes[i];
-    node.v = v_[i].head<3>();
-    node.w = v_[i].tail<3>();
+    node.v = v[i].head<3>();
+    node.w = v[i].tail<3>();
     node.x += h * node.v;
     node.q = (expQuat(h * node.w) * node.q).normalized();
     if (s.quasiStatic) node.v.setZero(), node.w.setZero();
   }
-  if (s.method == ConstraintSolver::Direct && s.postStabilization && m > 0) projectLengths(thread);
+  if (useKkt_ && s.postStabilization) projectLengths(thread);
   return out;
 }
 

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
+
+#include "engine/math/bezier.h"
 
 namespace engine {
 namespace {
@@ -18,6 +19,29 @@ bool stateFinite(const Thread& thread) {
   return true;
 }
 
+// The two node entries of the row d . p(u) for a point of a segment (eq. 19's H_n through the
+// Bernstein weights and eq. 7's control points; DESIGN.md errata); polyline contacts move with
+// the straight chord.
+int curvePointEntries(const Thread& t, const CurveLocation& at, const Vec3& d, Real sign, bool polyline,
+                      RowEntry* out) {
+  const int s = at.segment;
+  Vec6 J0 = Vec6::Zero(), J1 = Vec6::Zero();
+  if (polyline) {
+    J0.head<3>() = (1 - at.u) * d;
+    J1.head<3>() = at.u * d;
+  } else {
+    const CubicBezier c = segmentCurve(t.nodes()[s].frame(), t.nodes()[s + 1].frame(), t.restLength(s));
+    const auto B = bernstein(at.u);
+    J0.head<3>() = (B[0] + B[1]) * d;
+    J0.tail<3>() = B[1] * (c.p[1] - c.p[0]).cross(d);
+    J1.head<3>() = (B[2] + B[3]) * d;
+    J1.tail<3>() = B[2] * (c.p[2] - c.p[3]).cross(d);
+  }
+  out[0] = {at.thread, s, sign * J0};
+  out[1] = {at.thread, s + 1, sign * J1};
+  return 2;
+}
+
 }  // namespace
 
 int World::createThread(const ThreadDef& def) {
@@ -25,19 +49,178 @@ int World::createThread(const ThreadDef& def) {
   return static_cast<int>(threads_.size()) - 1;
 }
 
+int World::addShape(const Shape& shape) {
+  shapes_.push_back(shape);
+  return static_cast<int>(shapes_.size()) - 1;
+}
+
+void World::buildRows() {
+  const Real h = def_.timeStep;
+  const ContactSettings& cs = def_.contact;
+  rows_.clear();
+  std::vector<RowKind> kind;
+  std::vector<Real> target, reg, friction, warm;
+
+  // The paper's solver: the length constraints are rows of the same Gauss-Seidel.
+  for (int k = 0; k < static_cast<int>(threads_.size()); ++k) {
+    if (!prepared_[k]) continue;
+    const auto& lengthRows = solvers_[k].lengthRows();
+    for (int i = 0; i < static_cast<int>(lengthRows.size()); ++i) {
+      Row row;
+      row.entries[0] = lengthRows[i].first;
+      row.entries[1] = lengthRows[i].second;
+      row.count = 2;
+      rows_.push_back(row);
+      kind.push_back(RowKind::Bilateral);
+      target.push_back(lengthRows[i].rhs);
+      reg.push_back(lengthRows[i].reg);
+      friction.push_back(0);
+      warm.push_back(-h * threads_[k].segments()[i].tension);  // lambda = -h T
+    }
+  }
+
+  // Contacts, eq. 19-22: a normal row and two tangent rows each.
+  for (const Contact& c : contacts_) {
+    const Vec3 t1 = c.normal.unitOrthogonal(), t2 = c.normal.cross(t1);
+    const Vec3 dirs[3] = {c.normal, t1, t2};
+    const auto found = warmStart_.find(c.key());
+    for (int d = 0; d < 3; ++d) {
+      Row row;
+      row.count = curvePointEntries(threads_[c.a.thread], c.a, dirs[d], 1, cs.polyline, row.entries);
+      if (c.threadThread())
+        row.count += curvePointEntries(threads_[c.b.thread], c.b, dirs[d], -1, cs.polyline, row.entries + 2);
+      rows_.push_back(row);
+      kind.push_back(d == 0 ? RowKind::Normal : RowKind::Tangent);
+      // A separated contact may close its gap within the step (no tunnelling); a penetration is
+      // pushed out by a fraction of its depth.
+      const Real gapTarget = c.gap >= 0 ? -c.gap / h : -cs.stabilization * c.gap / h;
+      target.push_back(d == 0 ? gapTarget : 0);
+      reg.push_back(0);
+      friction.push_back(d == 0 ? c.friction : 0);
+      const Real w = found != warmStart_.end() ? found->second.dot(dirs[d]) : 0;
+      warm.push_back(d == 0 ? std::max<Real>(0, w) : w);
+    }
+  }
+
+  const int R = static_cast<int>(rows_.size());
+  problem_.kind = kind;
+  problem_.friction = friction;
+  problem_.target = Eigen::Map<VecX>(target.data(), R);
+  problem_.reg = Eigen::Map<VecX>(reg.data(), R);
+  lambda_ = Eigen::Map<VecX>(warm.data(), R);
+}
+
+void World::solveContacts(StepReport& report) {
+  const int R = static_cast<int>(rows_.size());
+  const int K = static_cast<int>(threads_.size());
+  problem_.W.setZero(R, R);
+  problem_.base.setZero(R);
+  for (int r = 0; r < R; ++r)
+    for (int e = 0; e < rows_[r].count; ++e)
+      problem_.base(r) += solvers_[rows_[r].entries[e].thread].baseVelocity(rows_[r].entries[e]);
+
+  // Per thread: responses to the rows that touch it, then their products with those rows.
+  std::vector<std::vector<int>> rowsOf(K);
+  for (int r = 0; r < R; ++r)
+    for (int e = 0; e < rows_[r].count; ++e) {
+      auto& list = rowsOf[rows_[r].entries[e].thread];
+      if (list.empty() || list.back() != r) list.push_back(r);
+    }
+  std::vector<std::vector<Eigen::Matrix<Real, 6, Eigen::Dynamic>>> dvResp(K);
+  std::vector<MatX> dmuResp(K);
+  std::vector<std::vector<RowEntry>> columns;
+  for (int k = 0; k < K; ++k) {
+    if (rowsOf[k].empty()) continue;
+    columns.assign(rowsOf[k].size(), {});
+    for (std::size_t c = 0; c < rowsOf[k].size(); ++c) {
+      const Row& row = rows_[rowsOf[k][c]];
+      for (int e = 0; e < row.count; ++e)
+        if (row.entries[e].thread == k) columns[c].push_back(row.entries[e]);
+    }
+    solvers_[k].responses(columns, dvResp[k], dmuResp[k]);
+    for (std::size_t c = 0; c < rowsOf[k].size(); ++c)
+      for (std::size_t rr = 0; rr < rowsOf[k].size(); ++rr)
+        for (const RowEntry& e : columns[rr])
+          problem_.W(rowsOf[k][rr], rowsOf[k][c]) += e.J.dot(dvResp[k][e.node].col(c));
+  }
+
+  const SolverSettings& s = def_.solver;
+  const ConstraintSolution sol = solveProjectedGaussSeidel(problem_, s.maxIterations, s.tolerance, lambda_);
+  report.iterations = sol.iterations;
+  report.residual = std::max(report.residual, sol.residual);
+
+  for (int k = 0; k < K; ++k) {
+    if (rowsOf[k].empty()) continue;
+    VecX lk(rowsOf[k].size());
+    for (std::size_t c = 0; c < rowsOf[k].size(); ++c) lk(c) = lambda_(rowsOf[k][c]);
+    const int n = threads_[k].nodeCount();
+    dv_[k].resize(n);
+    for (int i = 0; i < n; ++i) dv_[k][i] = dvResp[k][i] * lk;
+    if (dmuResp[k].rows() > 0) {
+      const VecX dmu = dmuResp[k] * lk;
+      dmu_[k].assign(dmu.data(), dmu.data() + dmu.size());
+    }
+  }
+  int r = 0;
+  for (int k = 0; k < K; ++k) {
+    if (!prepared_[k]) continue;
+    const int m = static_cast<int>(solvers_[k].lengthRows().size());
+    lengthImpulse_[k].assign(lambda_.data() + r, lambda_.data() + r + m);
+    r += m;
+  }
+  std::map<std::uint64_t, Vec3> warm;
+  for (Contact& c : contacts_) {
+    c.impulse = lambda_.segment<3>(r);
+    const Vec3 t1 = c.normal.unitOrthogonal(), t2 = c.normal.cross(t1);
+    warm[c.key()] = c.impulse(0) * c.normal + c.impulse(1) * t1 + c.impulse(2) * t2;
+    r += 3;
+  }
+  warmStart_ = std::move(warm);
+}
+
 StepReport World::step() {
   StepReport report;
   breakEvents_.clear();
-  const int threadCount = static_cast<int>(threads_.size());
-  for (int k = 0; k < threadCount; ++k) {
+  const int K = static_cast<int>(threads_.size());
+  solvers_.resize(K);
+  prepared_.assign(K, 0);
+  Real fastest = 0;
+  for (int k = 0; k < K; ++k) {
+    prepared_[k] = solvers_[k].prepare(threads_[k], def_, time_, k);
+    report.solverFailed |= !prepared_[k];
+    for (const ThreadNode& n : threads_[k].nodes()) fastest = std::max(fastest, n.v.norm());
+  }
+
+  // Contacts at the start-of-step positions, reaching as far as any point can move in the step.
+  detector_.detect(threads_, shapes_, def_.contact, 2 * def_.timeStep * fastest, contacts_);
+  contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
+                                 [this](const Contact& c) {
+                                   return !prepared_[c.a.thread] || (c.threadThread() && !prepared_[c.b.thread]);
+                                 }),
+                  contacts_.end());
+  for (const Contact& c : contacts_) {
+    const Real penetration = std::max<Real>(0, -(c.gap + def_.contact.tolerance));
+    if (c.threadThread()) report.maxThreadPenetration = std::max(report.maxThreadPenetration, penetration);
+    else report.maxShapePenetration = std::max(report.maxShapePenetration, penetration);
+  }
+  report.contacts = static_cast<int>(contacts_.size());
+
+  dv_.assign(K, {});
+  dmu_.assign(K, {});
+  lengthImpulse_.assign(K, {});
+  buildRows();
+  report.iterations = 1;
+  if (!rows_.empty()) solveContacts(report);
+  if (contacts_.empty()) warmStart_.clear();
+
+  for (int k = 0; k < K; ++k) {
+    if (!prepared_[k]) continue;
     Thread& thread = threads_[k];
-    before_ = thread.nodes();
-    const ThreadStepResult r = solver_.step(thread, def_, time_);
-    report.iterations = std::max(report.iterations, r.iterations);
-    report.solverFailed |= r.solverFailed;
-    if (!r.solverFailed && !stateFinite(thread)) {
+    const std::vector<ThreadNode> before = thread.nodes();
+    const ThreadStepResult r = solvers_[k].finish(thread, def_, dv_[k], dmu_[k], lengthImpulse_[k]);
+    if (!stateFinite(thread)) {
       // Keep the last good state; the caller decides what to do about it.
-      thread.nodes() = before_;
+      thread.nodes() = before;
       for (ThreadSegment& s : thread.segments()) s.tension = s.work = 0;
       ++report.nanCount;
       report.diverged = true;
@@ -49,10 +232,24 @@ StepReport World::step() {
   }
   time_ += def_.timeStep;
   ++steps_;
+  breakThreads(report);
 
+  for (const Thread& thread : threads_) {
+    for (int i = 0; i < thread.segmentCount(); ++i) {
+      const Real rest = thread.restLength(i);
+      report.maxElongation = std::max(report.maxElongation, std::abs(thread.segmentLength(i) - rest) / rest);
+      report.maxTension = std::max(report.maxTension, thread.segments()[i].tension);
+    }
+  }
+  report.time = time_;
+  return report;
+}
+
+void World::breakThreads(StepReport& report) {
   // Rupture (section 3.5): a thread breaks at its most loaded segment once the tension passes the
   // material's threshold; one break per thread and step.
-  for (int k = 0; k < threadCount; ++k) {
+  const int K = static_cast<int>(threads_.size());
+  for (int k = 0; k < K; ++k) {
     const Thread& thread = threads_[k];
     int worst = -1;
     Real worstTension = thread.material().ruptureForce;
@@ -68,16 +265,6 @@ StepReport World::step() {
     breakEvents_.push_back(BreakEvent{time_, k, static_cast<int>(threads_.size()) - 1, worst, worstTension});
   }
   report.breaks = static_cast<int>(breakEvents_.size());
-
-  for (const Thread& thread : threads_) {
-    for (int i = 0; i < thread.segmentCount(); ++i) {
-      const Real rest = thread.restLength(i);
-      report.maxElongation = std::max(report.maxElongation, std::abs(thread.segmentLength(i) - rest) / rest);
-      report.maxTension = std::max(report.maxTension, thread.segments()[i].tension);
-    }
-  }
-  report.time = time_;
-  return report;
 }
 
 Energy World::energy() const {

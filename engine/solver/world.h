@@ -1,10 +1,14 @@
 #pragma once
-// The simulated world: threads stepped with a fixed time step. No wall clock and no unordered
-// containers, so the same inputs give the same state bit for bit.
+// The simulated world: threads and rigid shapes stepped with a fixed time step. No wall clock and
+// no unordered containers, so the same inputs give the same state bit for bit.
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
+#include "engine/collision/contact.h"
+#include "engine/collision/shape.h"
+#include "engine/solver/gauss_seidel.h"
 #include "engine/solver/settings.h"
 #include "engine/solver/step_report.h"
 #include "engine/solver/thread_solver.h"
@@ -25,6 +29,8 @@ class World {
 
   // Adds a thread; def must pass validateThreadDef. Returns its index.
   int createThread(const ThreadDef& def);
+  // Adds a static rigid shape. Returns its index.
+  int addShape(const Shape& shape);
 
   // Advances by one time step and reports its health. Events of this step are in breakEvents().
   StepReport step();
@@ -34,17 +40,40 @@ class World {
   std::int64_t stepCount() const { return steps_; }
   const std::vector<Thread>& threads() const { return threads_; }
   std::vector<Thread>& threads() { return threads_; }
+  const std::vector<Shape>& shapes() const { return shapes_; }
+  // Contacts of the last step with their solved impulses (force = impulse / h).
+  const std::vector<Contact>& contacts() const { return contacts_; }
   const std::vector<BreakEvent>& breakEvents() const { return breakEvents_; }
   Energy energy() const;
   // FNV-1a hash of the time and every node's state, for determinism checks.
   std::uint64_t stateHash() const;
 
  private:
+  void buildRows();
+  void solveContacts(StepReport& report);
+  void breakThreads(StepReport& report);
+
   WorldDef def_;
   std::vector<Thread> threads_;
+  std::vector<Shape> shapes_;
   std::vector<BreakEvent> breakEvents_;
-  ThreadSolver solver_;
-  std::vector<ThreadNode> before_;  // state before the thread's step, restored on NaN
+  std::vector<ThreadSolver> solvers_;
+  std::vector<char> prepared_;
+  ContactDetector detector_;
+  std::vector<Contact> contacts_;
+  std::map<std::uint64_t, Vec3> warmStart_;  // contact key -> last world-frame impulse
+
+  // Constraint rows for the Gauss-Seidel solve: entries, kinds and targets.
+  struct Row {
+    RowEntry entries[4];
+    int count = 0;
+  };
+  std::vector<Row> rows_;
+  ConstraintProblem problem_;
+  VecX lambda_;
+  std::vector<std::vector<Vec6>> dv_;
+  std::vector<std::vector<Real>> dmu_, lengthImpulse_;
+
   Real time_ = 0;
   std::int64_t steps_ = 0;
 };

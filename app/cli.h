@@ -1,0 +1,43 @@
+#pragma once
+// The command line: parsed into a CliOptions, or a one-line error.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace app {
+
+// Exit status of the executable.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRunFailed =
+    1;  ///< NaN, divergence or solver failure (or the report could not be written)
+inline constexpr int kExitBadInput = 2;  ///< bad command line or scene
+
+enum class Command {
+  Help,      ///< print the usage text
+  Version,   ///< print the version
+  Run,       ///< run a scene headless
+  Validate,  ///< check a scene file
+};
+
+struct CliOptions {
+  Command command = Command::Help;
+  std::string scene;                   ///< the scene file (run, validate)
+  std::optional<double> duration;      ///< --duration: overrides the scene's [s] (run)
+  std::string report;                  ///< --report: JSON report path (run)
+  std::vector<std::string> overrides;  ///< --set key=value, in order
+};
+
+// options is set exactly when error is empty.
+struct CliParse {
+  std::optional<CliOptions> options;
+  std::string error;  ///< one line, without the program name
+};
+
+// args are the arguments after the program name.
+CliParse parseCli(const std::vector<std::string>& args);
+
+std::string usageText();
+std::string versionText();
+
+}  // namespace app

@@ -1,0 +1,77 @@
+#pragma once
+// What a headless run reports: per-step health and wall time, break events, the final state;
+// written as JSON (the `suturesim run --report` contract, DESIGN.md "CLI").
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/math/types.h"
+#include "engine/scene/scene.h"
+#include "engine/solver/step_report.h"
+#include "engine/solver/world.h"
+
+namespace app {
+
+// Wall time per step [ms]; NaN (null in JSON) without steps.
+struct WallTimeStats {
+  double median = 0;
+  double p99 = 0;  ///< nearest-rank 99th percentile
+  double mean = 0;
+};
+WallTimeStats wallTimeStats(std::vector<double> samplesMs);
+
+struct RunHealth {
+  engine::Real maxElongation = 0;       ///< max over all steps of the max relative elongation
+  engine::Real finalMaxElongation = 0;  ///< the last step's
+  engine::Real maxResidual = 0;         ///< max constraint residual [m/s]
+  engine::Real maxTension = 0;          ///< [N]
+  std::int64_t nanCount = 0;            ///< sum over steps of threads with non-finite values
+  std::int64_t divergedSteps = 0;
+  std::int64_t solverFailures = 0;  ///< steps in which a factorisation failed
+};
+
+class RunReport {
+ public:
+  RunReport(const engine::Scene& scene, engine::Real duration);
+
+  // After each World::step(), with the step's break events and its wall time.
+  void addStep(const engine::StepReport& step, const std::vector<engine::BreakEvent>& breaks, double wallMs);
+  // After the last step.
+  void setFinalState(const engine::World& world);
+
+  std::int64_t steps() const { return static_cast<std::int64_t>(wallMs_.size()); }
+  const RunHealth& health() const { return health_; }
+  const std::vector<engine::BreakEvent>& breaks() const { return breaks_; }
+  WallTimeStats wallTime() const { return wallTimeStats(wallMs_); }
+
+  // NaN, divergence or a solver failure in some step.
+  bool failed() const;
+  // One line saying what failed and when first; empty when nothing did.
+  std::string failureReason() const;
+
+  std::string json() const;
+  // Two lines for a person: steps and speed, health and breaks.
+  std::string summary() const;
+
+ private:
+  struct ThreadState {
+    std::vector<engine::Vec3> nodes;
+    std::vector<engine::Real> tension;
+  };
+
+  std::string sceneName_;
+  std::string sceneFile_;
+  engine::Real duration_ = 0;
+  engine::Real timeStep_ = 0;
+  std::vector<int> segments_;
+  std::vector<double> wallMs_;
+  RunHealth health_;
+  engine::Real firstFailureTime_ = 0;
+  std::vector<engine::BreakEvent> breaks_;
+  engine::Real simTime_ = 0;
+  std::vector<ThreadState> final_;
+  engine::Energy energy_;
+};
+
+}  // namespace app

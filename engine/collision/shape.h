@@ -1,0 +1,48 @@
+#pragma once
+// Rigid obstacle shapes the thread collides with, as signed distance queries in world space.
+
+#include <memory>
+#include <vector>
+
+#include "engine/math/types.h"
+
+namespace engine {
+
+class TriangleMesh;
+
+enum class ShapeType { Sphere, Capsule, Cylinder, Plane, Torus, Mesh };
+
+struct Pose {
+  Vec3 position = Vec3::Zero();  ///< [m]
+  Mat3 rotation = Mat3::Identity();
+  Vec3 toLocal(const Vec3& x) const { return rotation.transpose() * (x - position); }
+  Vec3 toWorld(const Vec3& x) const { return rotation * x + position; }
+};
+
+// The closest surface point to a query point, the outward normal there, and the signed distance
+// (negative inside a solid; a mesh is a thin shell, its distance is never negative).
+struct SurfacePoint {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  Real distance = 0;
+};
+
+// Local frames: a capsule and a cylinder lie along z, centred at the origin; a plane is z = 0
+// with its normal +z; a torus (a ring) lies in the xy plane around the origin.
+struct Shape {
+  ShapeType type = ShapeType::Sphere;
+  Pose pose;
+  Real radius = 0;      ///< sphere, capsule, cylinder; torus tube [m]
+  Real halfLength = 0;  ///< capsule and cylinder: half the axis length [m]
+  Real ringRadius = 0;  ///< torus: radius of the centre circle [m]
+  std::shared_ptr<const TriangleMesh> mesh;
+  Real friction = 0;  ///< Coulomb coefficient against the thread
+
+  SurfacePoint closest(const Vec3& x) const;
+  // Distance to one triangle of a mesh shape (world space).
+  SurfacePoint closestOnTriangle(int triangle, const Vec3& x) const;
+  // World-space bounding box [lo, hi] (meshes: of all vertices; planes: unbounded).
+  std::pair<Vec3, Vec3> bounds() const;
+};
+
+}  // namespace engine

@@ -1,0 +1,41 @@
+#pragma once
+// A scene: a world and its threads, read from a YAML file (assets/scenes/*.yaml) with optional
+// command-line overrides.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/math/types.h"
+#include "engine/scene/config_error.h"
+#include "engine/solver/settings.h"
+#include "engine/thread/thread.h"
+
+namespace engine {
+
+struct Scene {
+  std::string name;  ///< the file's `name`, else the file name without extension
+  WorldDef world;
+  std::vector<ThreadDef> threads;  ///< each passes validateThreadDef
+  Real duration = 0;               ///< how long a run lasts [s]
+  std::string path;                ///< the scene file as given
+};
+
+// scene is set exactly when errors is empty.
+struct SceneLoad {
+  std::optional<Scene> scene;
+  std::vector<ConfigError> errors;  ///< every problem found, in file order
+};
+
+// Reads a scene file. overrides are "dotted.path=value" strings (--set): the path names an
+// existing node of the file, list items by index (loads.0.force); only its last key may be new,
+// and then only if it is a key the schema knows. The value is any YAML and replaces that node.
+// Never throws: a missing file, a syntax error, an unknown key, a wrong type or a non-physical
+// value each become a ConfigError at the offending node's line:column.
+SceneLoad loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Whether an override has the form "key.key.0.key=value" (non-empty keys of letters, digits,
+// '_' or '-'); if not, *why says what is wrong.
+bool isOverrideSyntaxValid(const std::string& override, std::string* why = nullptr);
+
+}  // namespace engine

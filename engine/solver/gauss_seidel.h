@@ -1,0 +1,33 @@
+#pragma once
+// Projected Gauss-Seidel on a dense Delassus operator (Jourdes 2022, eq. 3 and 19-22): bilateral
+// rows (W + reg) lambda = target - base; unilateral normal rows with 0 <= lambda_n and
+// J v >= target; each followed by two tangent rows whose impulse stays in the Coulomb disk
+// |lambda_t| <= mu lambda_n.
+
+#include <vector>
+
+#include "engine/math/types.h"
+
+namespace engine {
+
+enum class RowKind { Bilateral, Normal, Tangent };
+
+struct ConstraintProblem {
+  MatX W;                      ///< J K^-1 J^T
+  VecX base;                   ///< J v0: row velocities without impulses [m/s]
+  VecX target;                 ///< bilateral: J v + reg lambda = target; normal: J v >= target
+  VecX reg;                    ///< bilateral compliance term
+  std::vector<RowKind> kind;   ///< a Normal row is followed by its two Tangent rows
+  std::vector<Real> friction;  ///< per Normal row
+};
+
+struct ConstraintSolution {
+  int iterations = 0;
+  Real residual = 0;  ///< max violation: bilateral |error|, normal max(0, target - J v) [m/s]
+};
+
+// lambda: warm start on entry, impulses on return [N s].
+ConstraintSolution solveProjectedGaussSeidel(const ConstraintProblem& p, int maxIterations, Real tolerance,
+                                             VecX& lambda);
+
+}  // namespace engine

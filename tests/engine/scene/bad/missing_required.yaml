@@ -1,0 +1,2 @@
+# Neither duration nor a thread.
+name: nothing

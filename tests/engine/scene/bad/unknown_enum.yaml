@@ -1,0 +1,7 @@
+duration: 1.0
+solver:
+  method: conjugate_gradient
+thread:
+  material: vicryl-3-0
+  length: 0.12
+  segments: 10

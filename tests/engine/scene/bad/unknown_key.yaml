@@ -1,0 +1,7 @@
+# 'lenght' is a typo of 'length'.
+duration: 1.0
+thread:
+  material: vicryl-3-0
+  length: 0.12
+  segments: 10
+  lenght: 0.2
