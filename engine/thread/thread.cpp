@@ -5,12 +5,11 @@
 #include <string>
 
 #include "engine/math/so3.h"
+#include "engine/thread/initial_shape.h"
 #include "engine/thread/length_constraint.h"
 
 namespace engine {
 namespace {
-
-int resolveNode(int node, int count) { return node < 0 ? count + node : node; }
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
@@ -41,6 +40,12 @@ std::string validateThreadDef(const ThreadDef& d) {
   if (!(m.ruptureForce > 0)) return "material rupture force must be positive";
   if (!finite(d.start) || !finite(d.direction) || d.direction.norm() < 1e-12)
     return "thread direction must be a non-zero vector";
+  if (!d.centerline.empty()) {
+    if (d.centerline.size() < 2) return "a centreline needs at least two points";
+    for (const Vec3& p : d.centerline)
+      if (!finite(p)) return "centreline points must be finite";
+    if (polylineLength(d.centerline) < d.length * (1 - 1e-9)) return "the centreline is shorter than the thread";
+  }
   const int n = d.segments + 1;
   auto badNode = [n](int node) { const int i = resolveNode(node, n); return i < 0 || i >= n; };
   for (const Clamp& c : d.clamps)
@@ -62,21 +67,52 @@ std::string validateThreadDef(const ThreadDef& d) {
   return {};
 }
 
+namespace {
+
+// Node positions at arc lengths i * length / segments along a polyline.
+std::vector<Vec3> resample(const std::vector<Vec3>& line, Real length, int segments) {
+  std::vector<Vec3> out;
+  std::size_t k = 1;
+  Real walked = 0;  // arc length at line[k - 1]
+  for (int i = 0; i <= segments; ++i) {
+    const Real s = length * i / segments;
+    while (k + 1 < line.size() && walked + (line[k] - line[k - 1]).norm() < s) {
+      walked += (line[k] - line[k - 1]).norm();
+      ++k;
+    }
+    const Real piece = (line[k] - line[k - 1]).norm();
+    const Real f = piece > 0 ? std::clamp<Real>((s - walked) / piece, 0, 1) : 0;
+    out.push_back(line[k - 1] + f * (line[k] - line[k - 1]));
+  }
+  return out;
+}
+
+}  // namespace
+
 Thread::Thread(const ThreadDef& d) : material_(d.material), lengthConstraint_(d.lengthConstraint) {
   const int n = d.segments + 1;
   const Real l = d.length / d.segments;
-  const Vec3 dir = d.direction.normalized();
-  const Mat3 R = alignRotation(Vec3::UnitX(), dir);
-  const Quat q(R);
+  std::vector<Vec3> x;
+  if (d.centerline.empty()) {
+    for (int i = 0; i < n; ++i) x.push_back(d.start + (l * i) * d.direction.normalized());
+  } else {
+    x = resample(d.centerline, d.length, d.segments);
+  }
 
-  // Lumped mass and cross-section inertia of half of each adjacent segment.
+  // Lumped mass and cross-section inertia of half of each adjacent segment; orientations follow
+  // the tangent, carried from node to node by the smallest rotation (no initial twist).
   const Real rhoA = material_.linearDensity();
   const Real rhoI = material_.density * material_.secondMoment();
   const Real rhoJ = material_.density * material_.polarMoment();
   nodes_.resize(n);
+  Vec3 previous = Vec3::UnitX();
+  Quat q = Quat::Identity();
   for (int i = 0; i < n; ++i) {
     ThreadNode& node = nodes_[i];
-    node.x = d.start + (l * i) * dir;
+    node.x = x[i];
+    const Vec3 tangent = (x[std::min(i + 1, n - 1)] - x[std::max(i - 1, 0)]).normalized();
+    q = (alignQuat(previous, tangent) * q).normalized();
+    previous = tangent;
     node.q = q;
     const Real share = (i == 0 || i == n - 1) ? 0.5 * l : l;
     node.mass = rhoA * share;

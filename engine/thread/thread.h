@@ -56,6 +56,9 @@ struct ThreadDef {
   int segments = 40;
   Vec3 start = Vec3::Zero();          ///< first node of the straight initial shape [m]
   Vec3 direction = Vec3::UnitX();     ///< direction of the initial shape
+  // Initial shape as a polyline (see initial_shape.h); when given, it replaces start/direction
+  // and the nodes are laid along it at equal arc lengths. It must be at least `length` long.
+  std::vector<Vec3> centerline;
   LengthConstraintKind lengthConstraint = LengthConstraintKind::Bezier;
   bool compliant = false;  ///< constraint compliance C = L / (E A) (real axial behaviour) or rigid
   std::vector<Clamp> clamps;
@@ -120,6 +123,9 @@ class Thread {
   std::vector<PointLoad> loads_;
   std::vector<Drive> drives_;
 };
+
+// A node index that may count from the end (-1 is the last of `count` nodes) as an index.
+inline int resolveNode(int node, int count) { return node < 0 ? count + node : node; }
 
 // Empty when the definition can be built; otherwise a sentence naming the first problem.
 std::string validateThreadDef(const ThreadDef& def);
