@@ -6,6 +6,8 @@ add_library(suturesim_scene
   materials.cpp
   scene_schema.cpp
   scene_overrides.cpp
+  scene_obstacles.cpp
+  scene_thread_shape.cpp
   scene.cpp
 )
 target_link_libraries(suturesim_scene PUBLIC suturesim_engine PRIVATE yaml-cpp)

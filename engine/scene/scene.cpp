@@ -7,8 +7,10 @@
 
 #include "engine/scene/material_fields.h"
 #include "engine/scene/materials.h"
+#include "engine/scene/scene_obstacles.h"
 #include "engine/scene/scene_overrides.h"
 #include "engine/scene/scene_schema.h"
+#include "engine/scene/scene_thread_shape.h"
 #include "engine/scene/yaml_reader.h"
 
 namespace engine {
@@ -36,7 +38,8 @@ struct ThreadEntry {
   YamlReader::Context context = nullptr;
   std::string what;  ///< "thread" or "threads[i]"
   bool segmentsValid = false;
-  int problems = 0;  ///< errors found while reading it
+  ThreadShapeSpec shape;  ///< its shape: map, if any
+  int problems = 0;       ///< errors found while reading it
   std::vector<NodeRef> nodes;
 };
 
@@ -50,6 +53,7 @@ class SceneParser {
 
  private:
   void parseSolver(const YAML::Node& map, SolverSettings& s);
+  void parseContact(const YAML::Node& map, ContactSettings& c);
   void parseThread(const YAML::Node& map, ThreadEntry& t);
   // clamps, loads, point_masses or drives, into t.
   void parseThreadList(const std::string& key, const YAML::Node& list, const std::string& prefix,
@@ -86,6 +90,28 @@ void SceneParser::parseSolver(const YAML::Node& map, SolverSettings& s) {
       reader_.readBool(v, what, s.quasiStatic);
     } else if (key == "constraint_work") {
       reader_.readBool(v, what, s.constraintWork);
+    }
+  });
+}
+
+void SceneParser::parseContact(const YAML::Node& map, ContactSettings& c) {
+  const auto unitInterval = [](Real x) { return x >= 0 && x <= 1; };
+  reader_.forEachEntry(map, "contact", contactKeys(), [&](const std::string& key, const YAML::Node& v) {
+    const std::string what = "contact." + key;
+    if (key == "enabled") {
+      reader_.readBool(v, what, c.enabled);
+    } else if (key == "self_contact") {
+      reader_.readBool(v, what, c.selfContact);
+    } else if (key == "polyline") {
+      reader_.readBool(v, what, c.polyline);
+    } else if (key == "tolerance") {
+      reader_.readReal(v, what, c.tolerance, isNonNegative, "not be negative");
+    } else if (key == "margin") {
+      reader_.readReal(v, what, c.margin, isNonNegative, "not be negative");
+    } else if (key == "thread_friction") {
+      reader_.readReal(v, what, c.threadFriction, isNonNegative, "not be negative");
+    } else if (key == "stabilization") {
+      reader_.readReal(v, what, c.stabilization, unitInterval, "be in [0, 1]");
     }
   });
 }
@@ -229,11 +255,16 @@ void SceneParser::parseThread(const YAML::Node& map, ThreadEntry& t) {
   bool havePreset = false;
   Material overrides;
   std::vector<std::string> overridden;
+  bool lengthValid = false;
+  std::vector<std::string> straightKeys;  // start and direction, which a shape: replaces
   const std::string p = t.what + ".";
   reader_.forEachEntry(map, t.what, threadKeys(), [&](const std::string& key, const YAML::Node& v) {
     const std::string what = p + key;
+    if (key == "start" || key == "direction") straightKeys.push_back(what);
     if (key == "length") {
-      reader_.readReal(v, what, t.def.length, isPositive, "be positive");
+      lengthValid = reader_.readReal(v, what, t.def.length, isPositive, "be positive");
+    } else if (key == "shape") {
+      t.shape = readThreadShape(reader_, v, what);
     } else if (key == "segments") {
       t.segmentsValid = reader_.readInt(v, what, t.def.segments, 1, kMaxSegments);
     } else if (key == "material") {
@@ -270,6 +301,19 @@ void SceneParser::parseThread(const YAML::Node& map, ThreadEntry& t) {
     t.def.material = preset;
     for (const std::string& key : overridden) copyMaterialField(key, overrides, t.def.material);
   }
+  if (t.shape.given && !straightKeys.empty()) {
+    const std::string keys =
+        straightKeys.front() + (straightKeys.size() > 1 ? " and " + straightKeys[1] : std::string());
+    reader_.error(t.shape.context, t.shape.node,
+                  t.shape.what + " cannot be given together with " + keys +
+                      ": both set the initial shape (a straight shape is {type: straight, start: [...], "
+                      "direction: [...]})");
+  } else if (t.shape.valid && lengthValid) {
+    // A knot's default clearance depends on the material.
+    const bool needsMaterial =
+        t.shape.type == static_cast<int>(ThreadShapeType::OverhandKnot) && !t.shape.clearance;
+    if (havePreset || !needsMaterial) buildThreadShape(reader_, t.shape, t.def);
+  }
   t.problems += reader_.errorCount() - before;
 }
 
@@ -278,7 +322,7 @@ void SceneParser::finishThread(ThreadEntry& t) {
   if (t.segmentsValid) {
     const int n = t.def.segments + 1;
     for (const NodeRef& r : t.nodes) {
-      const int i = r.node < 0 ? n + r.node : r.node;
+      const int i = resolveNode(r.node, n);
       if (i < 0 || i >= n)
         reader_.error(r.context, r.yaml,
                       r.what + " " + std::to_string(r.node) + " is not on the thread (it has nodes 0 to " +
@@ -322,6 +366,10 @@ std::optional<Scene> SceneParser::parse(const YAML::Node& root) {
       reader_.readVec3(v, key, scene.world.gravity);
     } else if (key == "solver") {
       parseSolver(v, scene.world.solver);
+    } else if (key == "contact") {
+      parseContact(v, scene.world.contact);
+    } else if (key == "obstacles") {
+      readObstacles(reader_, v, std::filesystem::path(path_).parent_path().string(), scene.shapes);
     } else if (key == "thread") {
       haveThread = true;
       threads.emplace_back();

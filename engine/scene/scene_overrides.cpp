@@ -38,6 +38,9 @@ std::string applyOne(YAML::Node root, const std::vector<std::string>& path, cons
                      const std::string& text, YamlReader& reader) {
   YAML::Node cur;
   cur.reset(root);
+  // Where a node added to a map created on the way is reported: at the deepest node of the file.
+  YAML::Mark inherited = root.Mark();
+  const auto markOf = [&inherited](const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark() : inherited; };
   for (std::size_t i = 0; i < path.size(); ++i) {
     const std::string& key = path[i];
     const bool last = i + 1 == path.size();
@@ -59,21 +62,32 @@ std::string applyOne(YAML::Node root, const std::vector<std::string>& path, cons
         bool isKnown = false;
         for (std::string_view k : known) isKnown = isKnown || k == key;
         if (!isKnown) return parentName + " has no key '" + key + "'" + closestKeyHint(key, known);
-        if (!last)
-          return parentName + " has no '" + key +
-                 "' in the file; only the last key of a path may be new (e.g. --set " +
-                 joinPath(path, i + 1) + "={...})";
-        const YAML::Mark mark = cur.Mark();
+        const YAML::Mark mark = markOf(cur);
+        if (!last) {
+          // A map the schema knows (solver, contact, a thread's shape, ...) is created; a list is not.
+          const std::vector<std::string> childPath(path.begin(),
+                                                   path.begin() + static_cast<std::ptrdiff_t>(i + 1));
+          if (keysAtPath(childPath).empty())
+            return parentName + " has no '" + key +
+                   "' in the file, and a path creates only maps, not lists (give the whole list: --set " +
+                   joinPath(path, i + 1) + "=[...])";
+          YAML::Node created(YAML::NodeType::Map);
+          cur[key] = created;
+          reader.addOverride(OverriddenNode{created, mark, text});
+          cur.reset(created);
+          continue;
+        }
         cur[key] = value;
         reader.addOverride(OverriddenNode{value, mark, text});
         return {};
       }
       if (last) {
-        const YAML::Mark mark = keyNode.Mark();
+        const YAML::Mark mark = markOf(keyNode);
         cur[key] = value;
         reader.addOverride(OverriddenNode{value, mark, text});
         return {};
       }
+      inherited = markOf(child);
       cur.reset(child);
     } else if (cur.IsSequence()) {
       std::size_t index = 0;
@@ -85,11 +99,12 @@ std::string applyOne(YAML::Node root, const std::vector<std::string>& path, cons
                "; index " + key + " is out of range";
       YAML::Node item = cur[index];
       if (last) {
-        const YAML::Mark mark = item.Mark();
+        const YAML::Mark mark = markOf(item);
         cur[index] = value;
         reader.addOverride(OverriddenNode{value, mark, text});
         return {};
       }
+      inherited = markOf(item);
       cur.reset(item);
     } else {
       return parentName + " is " + describeNode(cur) + ", not a map or a list, so it has no '" + key + "'";

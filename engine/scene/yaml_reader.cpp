@@ -1,8 +1,8 @@
 #include "engine/scene/yaml_reader.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -32,6 +32,13 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 std::string_view withoutPlus(std::string_view s) { return !s.empty() && s.front() == '+' ? s.substr(1) : s; }
 
 }  // namespace
+
+YAML::Node findKey(const YAML::Node& map, std::string_view key) {
+  if (map.IsMap())
+    for (auto it = map.begin(); it != map.end(); ++it)
+      if (it->first.IsScalar() && it->first.Scalar() == key) return it->first;
+  return YAML::Node(YAML::NodeType::Null);
+}
 
 bool parseInteger(std::string_view s, int& out) {
   s = withoutPlus(s);
@@ -148,6 +155,47 @@ void YamlReader::visitChild(const YAML::Node& child, const std::function<void()>
 
 void YamlReader::forEachEntry(const YAML::Node& map, std::string_view what, KeyList keys,
                               const std::function<void(const std::string&, const YAML::Node&)>& visit) {
+  forEachKeyedEntry(map, what, keys, [&](const YAML::Node&, const std::string& key, const YAML::Node& value) {
+    visit(key, value);
+  });
+}
+
+int YamlReader::forEachTypedEntry(const YAML::Node& map, std::string_view what, KeyList typeNames,
+                                  KeyList allKeys, KeyList (*keysFor)(int), KeyList (*requiredFor)(int),
+                                  const std::function<void(const std::string&, const YAML::Node&)>& visit) {
+  int type = -1;
+  if (map.IsMap()) {
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar() || it->first.Scalar() != "type") continue;
+      const YAML::Node value = it->second;
+      visitChild(value, [&] {
+        int t = 0;
+        if (readChoice(value, std::string(what) + ".type", typeNames, t)) type = t;
+      });
+      break;
+    }
+  }
+  forEachKeyedEntry(map, what, allKeys,
+                    [&](const YAML::Node& keyNode, const std::string& key, const YAML::Node& value) {
+                      if (key == "type") return;
+                      if (type >= 0) {
+                        const KeyList keys = keysFor(type);
+                        if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+                          error(keyNode, "key '" + key + "' does not apply to type '" +
+                                             std::string(typeNames[static_cast<std::size_t>(type)]) +
+                                             "' in " + std::string(what) + "; expected " + joinChoices(keys));
+                          return;
+                        }
+                      }
+                      visit(key, value);
+                    });
+  requireKeys(map, what, requiredFor(type));
+  return type;
+}
+
+void YamlReader::forEachKeyedEntry(
+    const YAML::Node& map, std::string_view what, KeyList keys,
+    const std::function<void(const YAML::Node&, const std::string&, const YAML::Node&)>& visit) {
   if (!map.IsMap()) {
     error(map,
           std::string(what) + " must be a map (keys: " + joinChoices(keys) + "), got " + describeNode(map));
@@ -171,7 +219,7 @@ void YamlReader::forEachEntry(const YAML::Node& map, std::string_view what, KeyL
       error(key, "duplicate key '" + name + "' in " + std::string(what));
       continue;
     }
-    visitChild(value, [&] { visit(name, value); });
+    visitChild(value, [&] { visit(key, name, value); });
   }
 }
 

@@ -47,6 +47,13 @@ class YamlReader {
   // key and a key missing from `keys` are errors. `what` names the map in messages.
   void forEachEntry(const YAML::Node& map, std::string_view what, KeyList keys,
                     const std::function<void(const std::string& key, const YAML::Node& value)>& visit);
+  // A map whose `type` key (one of typeNames) decides which keys it may have: reads the type first,
+  // then calls visit(key, value) for every other entry. A key missing from allKeys, one that
+  // keysFor(type) lacks and a missing key of requiredFor(type) are errors. Returns the type's index,
+  // or -1 when it is missing or invalid (then only allKeys and `type` itself are checked).
+  int forEachTypedEntry(const YAML::Node& map, std::string_view what, KeyList typeNames, KeyList allKeys,
+                        KeyList (*keysFor)(int), KeyList (*requiredFor)(int),
+                        const std::function<void(const std::string& key, const YAML::Node& value)>& visit);
   // Calls visit(index, item) for every item of a list; a non-list is an error.
   void forEachItem(const YAML::Node& list, std::string_view what,
                    const std::function<void(int index, const YAML::Node& item)>& visit);
@@ -70,6 +77,9 @@ class YamlReader {
  private:
   const OverriddenNode* overrideOf(const YAML::Node& node) const;
   void visitChild(const YAML::Node& child, const std::function<void()>& visit);
+  void forEachKeyedEntry(const YAML::Node& map, std::string_view what, KeyList keys,
+                         const std::function<void(const YAML::Node& keyNode, const std::string& key,
+                                                  const YAML::Node& value)>& visit);
 
   std::string file_;
   std::vector<ConfigError>& errors_;
@@ -77,6 +87,9 @@ class YamlReader {
   std::vector<const OverriddenNode*> active_;  ///< overrides enclosing the node being read
 };
 
+// The key node of a map's entry `key` (for errors about the key rather than its value); a null
+// node when the map has no such key.
+YAML::Node findKey(const YAML::Node& map, std::string_view key);
 // A decimal integer with an optional sign, the whole of s.
 bool parseInteger(std::string_view s, int& out);
 // Rules for readReal.

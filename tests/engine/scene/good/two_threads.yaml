@@ -1,5 +1,6 @@
 # Two threads in a `threads:` list, each with its own clamps, loads, masses and drives, and a
-# material override; every key of the schema appears at least once in this file.
+# material override; every solver key and every thread key but shape appears at least once in this
+# file (obstacles.yaml, thread_shapes.yaml and knots.yaml have the obstacle, contact and shape keys).
 name: two-threads
 time_step: 2.0e-3
 duration: 0.5

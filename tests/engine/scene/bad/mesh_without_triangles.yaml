@@ -1,0 +1,4 @@
+duration: 1.0
+thread: { material: vicryl-3-0, length: 0.1, segments: 10 }
+obstacles:
+  - { type: mesh, mesh: no_triangles.obj }

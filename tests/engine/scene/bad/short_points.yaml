@@ -1,0 +1,9 @@
+# The polyline is 0.02 m long, the thread 0.1 m.
+duration: 1.0
+thread:
+  material: vicryl-3-0
+  length: 0.1
+  segments: 10
+  shape:
+    type: points
+    points: [[0, 0, 0], [0.02, 0, 0]]

@@ -1,0 +1,5 @@
+duration: 1.0
+thread: { material: vicryl-3-0, length: 0.1, segments: 10 }
+obstacles:
+  - type: cube
+    radius: 0.01
