@@ -14,6 +14,22 @@ namespace {
 
 CliParse fail(std::string message) { return CliParse{std::nullopt, std::move(message)}; }
 
+bool parseInt(const std::string& s, long lo, long hi, int& out) {
+  long v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty() || v < lo || v > hi) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+// "1280x720": both even (H.264 with 4:2:0 chroma), 16 to 8192 pixels.
+bool parseSize(const std::string& s, int& width, int& height) {
+  const std::size_t x = s.find('x');
+  if (x == std::string::npos) return false;
+  return parseInt(s.substr(0, x), 16, 8192, width) && parseInt(s.substr(x + 1), 16, 8192, height) &&
+         width % 2 == 0 && height % 2 == 0;
+}
+
 bool parseSeconds(const std::string& s, double& out) {
   double v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -32,6 +48,8 @@ std::string usageText() {
          "  run SCENE [--duration S] [--report OUT.json] [--set key=value ...]\n"
          "        run the scene headless for S seconds (default: the scene's duration), print a\n"
          "        summary and write the JSON report\n"
+         "        With a display (DISPLAY set) and without --headless it opens the trainer's\n"
+         "        window; the session's report is written when the window closes.\n"
          "  validate SCENE [--set key=value ...]\n"
          "        check the scene file; print every problem as file:line:column: message\n"
          "\n"
@@ -40,6 +58,16 @@ std::string usageText() {
          "                    --set thread.segments=80 or --set loads.0.force=[0,0,-15]\n"
          "  --duration S      simulated time [s], instead of the scene's duration\n"
          "  --report OUT.json write the run report (health, timings, breaks, final state)\n"
+         "  --headless        no window, even with a display\n"
+         "  --video OUT.mp4   record H.264 video (ffmpeg), one frame per 1/FPS of simulated time\n"
+         "  --fps N           video frames per simulated second (default 30)\n"
+         "  --size WxH        image size in pixels, even numbers (default 1280x720)\n"
+         "  --screenshot OUT.png  write one frame; --at T picks its simulated time (default:\n"
+         "                    the end; in the window: the last frame)\n"
+         "  --frames N        close the window after N frames\n"
+         "  --udp-port N      window: read instrument poses from UDP datagrams on 127.0.0.1:N\n"
+         "  --measure-fps N  render N frames with the physics in its own thread, print FPS\n"
+         "  --cues FILE.yaml  colour cues (see assets/colour_cues.yaml)\n"
          "  -h, --help        print this help\n"
          "  --version         print the version\n"
          "\n"
@@ -97,11 +125,19 @@ CliParse parseCli(const std::vector<std::string>& args) {
       arg = arg.substr(0, eq);
       haveValue = true;
     }
-    const bool known = arg == "--set" || (run && (arg == "--duration" || arg == "--report"));
-    if (!known) {
-      if (arg == "--duration" || arg == "--report")
-        return fail(command + ": option '" + arg + "' is only for 'run'");
+    static const char* const kRunOptions[] = {"--duration", "--report", "--headless", "--video", "--fps",
+                                              "--size", "--screenshot", "--at", "--udp-port", "--frames",
+                                              "--measure-fps", "--cues"};
+    bool runOption = false;
+    for (const char* name : kRunOptions) runOption |= arg == name;
+    if (!(arg == "--set" || (run && runOption))) {
+      if (runOption) return fail(command + ": option '" + arg + "' is only for 'run'");
       return fail(command + ": unknown option '" + arg + "' (try 'suturesim --help')");
+    }
+    if (arg == "--headless") {
+      if (haveValue) return fail("--headless takes no value");
+      o.headless = true;
+      continue;
     }
     if (!haveValue) {
       if (i + 1 >= args.size()) return fail(command + ": option '" + arg + "' needs a value");
@@ -119,9 +155,33 @@ CliParse parseCli(const std::vector<std::string>& args) {
     } else if (arg == "--report") {
       if (value.empty()) return fail("--report: the path is empty");
       o.report = value;
+    } else if (arg == "--video" || arg == "--screenshot" || arg == "--cues") {
+      if (value.empty()) return fail(arg + ": the path is empty");
+      (arg == "--video" ? o.video : arg == "--screenshot" ? o.screenshot : o.colorCues) = value;
+    } else if (arg == "--fps") {
+      double f = 0;
+      if (!parseSeconds(value, f) || !(f >= 1 && f <= 240))
+        return fail("--fps '" + value + "': expected a number of frames per second from 1 to 240");
+      o.fps = f;
+    } else if (arg == "--size") {
+      if (!parseSize(value, o.width, o.height))
+        return fail("--size '" + value + "': expected WxH with even numbers from 16 to 8192, e.g. 1280x720");
+    } else if (arg == "--at") {
+      double t = 0;
+      if (!parseSeconds(value, t)) return fail("--at '" + value + "': expected a non-negative number of seconds");
+      o.screenshotAt = t;
+    } else if (arg == "--udp-port") {
+      int port = 0;
+      if (!parseInt(value, 1, 65535, port)) return fail("--udp-port '" + value + "': expected a port from 1 to 65535");
+      o.udpPort = port;
+    } else if (arg == "--frames" || arg == "--measure-fps") {
+      int n = 0;
+      if (!parseInt(value, 1, 100000000, n)) return fail(arg + " '" + value + "': expected a positive number of frames");
+      (arg == "--frames" ? o.frames : o.measureFpsFrames) = n;
     }
   }
   if (o.scene.empty()) return fail(command + ": missing the SCENE argument (a scene .yaml file)");
+  if (o.screenshotAt && o.screenshot.empty()) return fail("--at needs --screenshot OUT.png");
   return CliParse{o, {}};
 }
 

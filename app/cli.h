@@ -26,6 +26,19 @@ struct CliOptions {
   std::optional<double> duration;      ///< --duration: overrides the scene's [s] (run)
   std::string report;                  ///< --report: JSON report path (run)
   std::vector<std::string> overrides;  ///< --set key=value, in order
+
+  // Window, rendering and video (run).
+  bool headless = false;               ///< --headless: no window even with a display
+  std::string video;                   ///< --video OUT.mp4
+  double fps = 30;                     ///< --fps: video frames per simulated second
+  int width = 1280;                    ///< --size WxH [px]
+  int height = 720;
+  std::string screenshot;              ///< --screenshot OUT.png
+  std::optional<double> screenshotAt;  ///< --at T: simulated time of the screenshot [s]
+  std::optional<int> udpPort;          ///< --udp-port N: pose stream on 127.0.0.1:N (window)
+  std::optional<int> frames;           ///< --frames N: the window closes after N frames
+  std::optional<int> measureFpsFrames;  ///< --measure-fps N: render N frames, print FPS
+  std::string colorCues;               ///< --cues FILE.yaml: colour cues instead of the defaults
 };
 
 // options is set exactly when error is empty.

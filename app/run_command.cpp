@@ -3,10 +3,20 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <thread>
 
 #include "app/atomic_file.h"
+#include "app/render/camera.h"
+#include "app/render/color_cues.h"
+#include "app/render/offscreen.h"
 #include "app/run_report.h"
+#include "app/video/ffmpeg_encoder.h"
+#include "app/video/frame_clock.h"
+#include "app/window/simulation_loop.h"
+#include "app/window/window_session.h"
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
 
@@ -16,16 +26,173 @@ namespace {
 // More steps than this is a typo in the duration or the time step.
 constexpr double kMaxSteps = 1e12;
 
-// Empty when the report can be written there, else why not.
-std::string checkReportPath(const std::string& path) {
+// Empty when a file can be written at `path`, else why not (for --report, --video, ...).
+std::string checkOutputPath(const std::string& option, const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::is_directory(path, ec)) return "--report '" + path + "' is a directory";
+  if (fs::is_directory(path, ec)) return option + " '" + path + "' is a directory";
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
   if (!fs::is_directory(dir, ec))
-    return "--report '" + path + "': directory '" + dir.string() + "' does not exist";
+    return option + " '" + path + "': directory '" + dir.string() + "' does not exist";
   return {};
+}
+
+bool hasDisplay() {
+  const char* d = std::getenv("DISPLAY");
+  return d != nullptr && *d != '\0';
+}
+
+int finishReport(RunReport& report, const CliOptions& options, std::ostream& out, std::ostream& err) {
+  out << report.summary();
+  if (!options.report.empty()) {
+    const std::string problem = writeFileAtomically(options.report, report.json());
+    if (!problem.empty()) {
+      err << "suturesim: cannot write the report: " << problem << "\n";
+      return kExitRunFailed;
+    }
+    out << "report: " << options.report << "\n";
+  }
+  if (report.failed()) {
+    err << "suturesim: " << report.failureReason() << "\n";
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
+
+// Headless run; with --video or --screenshot every frame is rendered offscreen (EGL) at its
+// simulated time: frame k at k / fps, the screenshot at --at (default: the end).
+int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps, const CliOptions& options,
+                const ColorCues& cues, std::ostream& out, std::ostream& err) {
+  engine::World world(scene.world);
+  for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
+  RunReport report(scene, duration);
+
+  const bool video = !options.video.empty(), shot = !options.screenshot.empty();
+  std::unique_ptr<OffscreenRenderer> gfx;
+  FfmpegEncoder encoder;
+  OrbitCamera camera;
+  Bounds bounds;
+  if (video || shot) {
+    std::string error;
+    gfx = OffscreenRenderer::create(options.width, options.height, 4, error);
+    if (!gfx) {
+      err << "suturesim: cannot render headless: " << error << "\n";
+      return kExitRunFailed;
+    }
+    gfx->renderer().setColorCues(cues);
+    bounds = sceneBounds(takeSnapshot(world));
+    camera = frameBounds(bounds, static_cast<float>(options.width) / static_cast<float>(options.height));
+  }
+  if (video) {
+    const std::string error = encoder.open(options.video, options.width, options.height, options.fps);
+    if (!error.empty()) {
+      err << "suturesim: " << error << "\n";
+      return kExitRunFailed;
+    }
+  }
+  const std::int64_t frames = video ? videoFrameCount(duration, options.fps) : 0;
+  const double shotTime = options.screenshotAt.value_or(duration);
+  std::int64_t nextFrame = 0;
+  bool shotDone = !shot;
+  const double halfStep = 0.5 * scene.world.timeStep;
+  const RenderOptions renderOptions;
+
+  // Renders what is due at the current simulated time; false (with the message on err) if
+  // writing failed.
+  auto renderDue = [&]() -> bool {
+    const double t = world.time();
+    const bool frameDue = nextFrame < frames && videoFrameTime(nextFrame, options.fps) <= t + halfStep;
+    const bool shotDue = !shotDone && shotTime <= t + halfStep;
+    if (!frameDue && !shotDue) return true;
+    const WorldSnapshot snapshot = takeSnapshot(world);
+    const Image image = gfx->render(snapshot, bounds, camera, renderOptions);
+    while (nextFrame < frames && videoFrameTime(nextFrame, options.fps) <= t + halfStep) {
+      const std::string error = encoder.writeFrame(image.rgb);
+      if (!error.empty()) {
+        err << "suturesim: " << error << "\n";
+        return false;
+      }
+      ++nextFrame;
+    }
+    if (shotDue) {
+      const std::string error = writePng(options.screenshot, image);
+      if (!error.empty()) {
+        err << "suturesim: --screenshot: " << error << "\n";
+        return false;
+      }
+      shotDone = true;
+    }
+    return true;
+  };
+
+  for (std::int64_t i = 0; i < steps; ++i) {
+    if (gfx && !renderDue()) return kExitRunFailed;
+    const auto start = std::chrono::steady_clock::now();
+    const engine::StepReport step = world.step();
+    const auto stop = std::chrono::steady_clock::now();
+    report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
+  }
+  if (gfx) {
+    if (!renderDue()) return kExitRunFailed;
+    // Frames left by rounding show the final state.
+    while (nextFrame < frames) {
+      const Image image = gfx->render(takeSnapshot(world), bounds, camera, renderOptions);
+      const std::string error = encoder.writeFrame(image.rgb);
+      if (!error.empty()) {
+        err << "suturesim: " << error << "\n";
+        return kExitRunFailed;
+      }
+      ++nextFrame;
+    }
+  }
+  report.setFinalState(world);
+  if (video) {
+    const std::string error = encoder.finish();
+    if (!error.empty()) {
+      err << "suturesim: " << error << "\n";
+      return kExitRunFailed;
+    }
+  }
+  const int status = finishReport(report, options, out, err);
+  if (video) out << "video: " << options.video << " (" << frames << " frames, " << options.width << "x"
+                 << options.height << ", " << options.fps << " fps)\n";
+  if (shot) out << "screenshot: " << options.screenshot << " (t = " << shotTime << " s)\n";
+  return status;
+}
+
+// --measure-fps N --headless: the physics runs in its own thread in real time while N frames
+// are rendered offscreen as fast as they go.
+int runHeadlessBenchmark(const engine::Scene& scene, const CliOptions& options, std::ostream& out, std::ostream& err,
+                         const ColorCues& cues) {
+  std::string error;
+  auto gfx = OffscreenRenderer::create(options.width, options.height, 4, error);
+  if (!gfx) {
+    err << "suturesim: cannot render headless: " << error << "\n";
+    return kExitRunFailed;
+  }
+  gfx->renderer().setColorCues(cues);
+  SimulationLoop loop(scene, std::nullopt);
+  WorldSnapshot snapshot;
+  loop.latest(snapshot);
+  const Bounds bounds = sceneBounds(snapshot);
+  const OrbitCamera camera = frameBounds(bounds, static_cast<float>(options.width) / static_cast<float>(options.height));
+  gfx->render(snapshot, bounds, camera, RenderOptions{});  // warm-up: shader compilation
+  loop.start();
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < *options.measureFpsFrames; ++i) {
+    loop.latest(snapshot);
+    gfx->render(snapshot, bounds, camera, RenderOptions{});
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  loop.latest(snapshot);
+  loop.stop();
+  const double fps = *options.measureFpsFrames / wall;
+  out << "measure-fps: headless " << options.width << "x" << options.height << ", " << *options.measureFpsFrames
+      << " frames in " << wall << " s: " << fps << " FPS (" << 1e3 / fps << " ms a frame, read back included)\n"
+      << "measure-fps: physics " << snapshot.steps << " steps in the same time, "
+      << snapshot.time / wall << " simulated s per wall s\n";
+  return kExitOk;
 }
 
 }  // namespace
@@ -44,41 +211,41 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
         << stepCount << " steps, more than " << kMaxSteps << "\n";
     return kExitBadInput;
   }
-  if (!options.report.empty()) {
-    const std::string problem = checkReportPath(options.report);
+  for (const auto& [option, path] : {std::pair<std::string, std::string>{"--report", options.report},
+                                     {"--video", options.video},
+                                     {"--screenshot", options.screenshot}}) {
+    if (path.empty()) continue;
+    const std::string problem = checkOutputPath(option, path);
     if (!problem.empty()) {
       err << "suturesim: " << problem << "\n";
       return kExitBadInput;
     }
   }
-
-  engine::World world(scene.world);
-  for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
-  RunReport report(scene, duration);
-  const auto steps = static_cast<std::int64_t>(stepCount);
-  for (std::int64_t i = 0; i < steps; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    const engine::StepReport step = world.step();
-    const auto stop = std::chrono::steady_clock::now();
-    report.addStep(step, world.breakEvents(),
-                   std::chrono::duration<double, std::milli>(stop - start).count());
-  }
-  report.setFinalState(world);
-
-  out << report.summary();
-  if (!options.report.empty()) {
-    const std::string problem = writeFileAtomically(options.report, report.json());
-    if (!problem.empty()) {
-      err << "suturesim: cannot write the report: " << problem << "\n";
-      return kExitRunFailed;
+  ColorCues cues;
+  if (!options.colorCues.empty()) {
+    const ColorCuesLoad c = loadColorCues(options.colorCues);
+    if (!c.cues) {
+      err << c.error << "\n";
+      return kExitBadInput;
     }
-    out << "report: " << options.report << "\n";
+    cues = *c.cues;
   }
-  if (report.failed()) {
-    err << "suturesim: " << report.failureReason() << "\n";
-    return kExitRunFailed;
+
+  if (!options.headless && hasDisplay()) {
+    const WindowResult w = runWindowSession(scene, options, cues, out, err);
+    if (w.opened) return w.status;
+    err << "suturesim: no window (" << w.error << "); running headless\n";
   }
-  return kExitOk;
+  if (options.screenshotAt && *options.screenshotAt > duration + 0.5 * scene.world.timeStep) {
+    err << "suturesim: --at " << *options.screenshotAt << " is after the end of the run (" << duration << " s)\n";
+    return kExitBadInput;
+  }
+  if (options.udpPort) {
+    err << "suturesim: --udp-port drives the window session; a headless run is not in real time\n";
+    return kExitBadInput;
+  }
+  if (options.measureFpsFrames) return runHeadlessBenchmark(scene, options, out, err, cues);
+  return runHeadless(scene, duration, static_cast<std::int64_t>(stepCount), options, cues, out, err);
 }
 
 }  // namespace app

@@ -9,6 +9,8 @@ SUTURESIM_BUILD="${SUTURESIM_BUILD:-$SUTURESIM_ROOT/build}"
 suturesim_packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev libassimp-dev libgtest-dev libbenchmark-dev
+  libglfw3-dev libimgui-dev libstb-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  ffmpeg xvfb xauth
 )
 
 suturesim_install_packages() {

@@ -4,3 +4,8 @@ suturesim_test(app_cli_test
   LIBS suturesim_app)
 target_compile_definitions(app_cli_test PRIVATE SUTURESIM_BINARY="$<TARGET_FILE:suturesim>")
 add_dependencies(app_cli_test suturesim)
+
+add_subdirectory(render)
+add_subdirectory(video)
+add_subdirectory(window)
+add_subdirectory(input)

@@ -1,0 +1,51 @@
+#pragma once
+// Colour cues as data: the thread's own colours per material, the tension gradient and its
+// thresholds (Jourdes 2022, section 3.5 and Figure 5), and the scene's palette. Loaded from YAML
+// (assets/colour_cues.yaml documents every field) or built in code; nothing here is in a shader.
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace app {
+
+using Rgb = std::array<float, 3>;  ///< sRGB, each in [0, 1]
+
+// Slack below warningFraction of the rupture force: the thread's own colour. From there up to
+// rupture: warningColor blending linearly into ruptureColor. A broken piece carries ~0 tension
+// and so goes back to its own colour by itself.
+struct TensionCue {
+  bool enabled = true;
+  double warningFraction = 0.5;  ///< of the material's rupture force [-]
+  Rgb warningColor{1.00f, 0.84f, 0.10f};
+  Rgb ruptureColor{0.92f, 0.06f, 0.04f};
+};
+
+struct ColorCues {
+  TensionCue tension;
+  Rgb defaultThread{0.46f, 0.22f, 0.78f};                 ///< violet, like dyed vicryl
+  std::map<std::string, Rgb> threadColors{{"vicryl-3-0", {0.46f, 0.22f, 0.78f}},
+                                          {"paper-vicryl-3-0", {0.40f, 0.20f, 0.70f}}};
+  Rgb shapeColor{0.32f, 0.52f, 0.82f};     ///< rigid obstacles: the blue of a training dome
+  Rgb floorColor{0.20f, 0.36f, 0.36f};     ///< surgical drape green
+  Rgb backgroundTop{0.09f, 0.11f, 0.14f};
+  Rgb backgroundBottom{0.24f, 0.28f, 0.32f};
+  Rgb leftTargetColor{0.20f, 0.80f, 0.95f};
+  Rgb rightTargetColor{0.98f, 0.60f, 0.20f};
+
+  const Rgb& threadColor(const std::string& material) const;
+};
+
+// The colour of thread carrying `tension` [N] of a material that breaks at `rupture` [N].
+Rgb tensionColor(const TensionCue& cue, const Rgb& own, double tension, double rupture);
+
+struct ColorCuesLoad {
+  std::optional<ColorCues> cues;
+  std::string error;  ///< "file:line:column: message" when cues is empty
+};
+
+// Reads a colour-cue file; fields not in the file keep their defaults.
+ColorCuesLoad loadColorCues(const std::string& path);
+
+}  // namespace app

@@ -1,0 +1,59 @@
+#pragma once
+// A copy of what the renderer needs from the world, taken after a step, so that the physics can
+// keep stepping while a frame is drawn from it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/collision/shape.h"
+#include "engine/solver/step_report.h"
+#include "engine/thread/beam_element.h"
+
+namespace engine {
+class World;
+}
+
+namespace app {
+
+struct ThreadView {
+  std::string material;
+  double collisionRadius = 0;  ///< [m]
+  double ruptureForce = 0;     ///< [N]
+  std::vector<engine::NodeFrame> nodes;
+  std::vector<char> anchored;      ///< per node: clamped in position or driven
+  std::vector<double> restLength;  ///< per segment [m]
+  std::vector<double> tension;     ///< per segment [N]
+
+  int segmentCount() const { return static_cast<int>(tension.size()); }
+  double maxTension() const;
+  double totalRestLength() const;
+};
+
+struct WorldSnapshot {
+  double time = 0;  ///< [s]
+  std::int64_t steps = 0;
+  engine::Vec3 gravity = engine::Vec3::Zero();
+  std::vector<ThreadView> threads;
+  std::vector<engine::Shape> shapes;
+  engine::StepReport lastStep;  ///< health of the step that produced this state
+  double stepMs = 0;            ///< wall time of that step [ms]
+  int breaks = 0;               ///< breaks since the start
+
+  double maxTension() const;
+  // Rupture force of the thread that carries the largest tension (0 without threads).
+  double ruptureOfMaxTension() const;
+};
+
+WorldSnapshot takeSnapshot(const engine::World& world);
+
+// A box around the scene and where its threads can reach: the shapes (planes excepted), every
+// node, and, for a thread hanging from one anchored node, the half-disc of its length below that
+// node in the vertical plane of the thread's span (where a pendulum swings). An empty world gives a 10 cm box at the origin.
+struct Bounds {
+  engine::Vec3 lo = engine::Vec3::Zero();
+  engine::Vec3 hi = engine::Vec3::Zero();
+};
+Bounds sceneBounds(const WorldSnapshot& snapshot);
+
+}  // namespace app

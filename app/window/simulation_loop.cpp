@@ -1,0 +1,167 @@
+#include "app/window/simulation_loop.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Behind the wall clock by more than this, the simulation slows down instead of catching up.
+constexpr double kMaxLag = 0.05;  // [s of simulated time]
+// Publish at least this often while stepping [s of wall time].
+constexpr double kPublishInterval = 1.0 / 240;
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace
+
+SimulationLoop::SimulationLoop(const engine::Scene& scene, std::optional<double> stopAt)
+    : scene_(scene), stopAt_(stopAt) {
+  rebuild();
+}
+
+SimulationLoop::~SimulationLoop() { stop(); }
+
+void SimulationLoop::rebuild() {
+  world_ = std::make_unique<engine::World>(scene_.world);
+  for (const engine::ThreadDef& t : scene_.threads) world_->createThread(t);
+  driver_ = std::make_unique<TargetDriver>(*world_);
+  report_ = std::make_unique<RunReport>(scene_, stopAt_.value_or(scene_.duration));
+  initialTargets_ = driver_->initialTargets(*world_);
+  {
+    std::lock_guard lock(targetMutex_);
+    targets_ = initialTargets_;
+  }
+  publish();
+}
+
+void SimulationLoop::start() {
+  if (running_) return;
+  running_ = true;
+  thread_ = std::thread([this] { run(); });
+}
+
+void SimulationLoop::stop() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+void SimulationLoop::setTargets(const TargetPair& targets) {
+  std::lock_guard lock(targetMutex_);
+  targets_ = targets;
+}
+
+std::array<bool, 2> SimulationLoop::holding() const {
+  std::lock_guard lock(targetMutex_);
+  return holding_;
+}
+
+bool SimulationLoop::latest(WorldSnapshot& out) {
+  std::lock_guard lock(snapshotMutex_);
+  if (frontVersion_ == takenVersion_) return false;
+  out = front_;
+  takenVersion_ = frontVersion_;
+  return true;
+}
+
+LoopStats SimulationLoop::stats() const {
+  std::lock_guard lock(statsMutex_);
+  return stats_;
+}
+
+void SimulationLoop::stepOnce() {
+  TargetPair targets;
+  {
+    std::lock_guard lock(targetMutex_);
+    targets = targets_;
+  }
+  driver_->apply(targets, *world_);
+  const auto start = Clock::now();
+  const engine::StepReport step = world_->step();
+  lastStepMs_ = 1e3 * seconds(Clock::now() - start);
+  driver_->afterStep(*world_);
+  report_->addStep(step, world_->breakEvents(), lastStepMs_);
+  {
+    std::lock_guard lock(targetMutex_);
+    holding_ = {driver_->holding(Hand::Left), driver_->holding(Hand::Right)};
+  }
+  back_.lastStep = step;
+  if (step.diverged || step.nanCount > 0 || step.solverFailed) {
+    // Numerical trouble: the engine kept the last good state; stop and let the user decide.
+    failed_ = true;
+    paused_ = true;
+  }
+}
+
+void SimulationLoop::publish() {
+  const engine::StepReport last = back_.lastStep;
+  const int breaks = static_cast<int>(report_->breaks().size());
+  back_ = takeSnapshot(*world_);
+  back_.lastStep = last;
+  back_.stepMs = lastStepMs_;
+  back_.breaks = breaks;
+  std::lock_guard lock(snapshotMutex_);
+  std::swap(front_, back_);
+  ++frontVersion_;
+}
+
+void SimulationLoop::run() {
+  const double h = world_->def().timeStep;
+  auto last = Clock::now(), lastPublish = last, windowStart = last;
+  double owed = 0;  // simulated time the wall clock asks for [s]
+  std::int64_t windowSteps = 0;
+  double windowStepMs = 0, windowSim = 0;
+  while (running_) {
+    if (resetRequested_.exchange(false)) {
+      rebuild();
+      failed_ = false;
+      owed = 0;
+    }
+    const auto now = Clock::now();
+    const double wall = seconds(now - last);
+    last = now;
+    const bool atEnd = stopAt_ && world_->time() >= *stopAt_ - 0.5 * h;
+    int steps = 0;
+    if (!paused_ && !atEnd) {
+      owed = std::min(owed + wall * speed_, kMaxLag);
+      // Step while owed, but hand the snapshot over at least every kPublishInterval.
+      const auto batchStart = Clock::now();
+      while (owed >= h && running_ && !paused_ && seconds(Clock::now() - batchStart) < kPublishInterval) {
+        stepOnce();
+        owed -= h;
+        ++steps;
+        windowStepMs += lastStepMs_;
+        if (stopAt_ && world_->time() >= *stopAt_ - 0.5 * h) break;
+      }
+    } else {
+      owed = 0;
+      for (int n = stepRequests_.exchange(0); n > 0 && !failed_; --n, ++steps) {
+        stepOnce();
+        windowStepMs += lastStepMs_;
+      }
+    }
+    windowSteps += steps;
+    windowSim += steps * h;
+    if (steps > 0 || seconds(now - lastPublish) > 0.1) {
+      publish();
+      lastPublish = now;
+    }
+    if (const double span = seconds(now - windowStart); span >= 1.0) {
+      std::lock_guard lock(statsMutex_);
+      stats_.stepsPerSecond = static_cast<double>(windowSteps) / span;
+      stats_.realTimeFactor = windowSim / span;
+      stats_.stepMsMean = windowSteps > 0 ? windowStepMs / static_cast<double>(windowSteps) : 0;
+      windowStart = now;
+      windowSteps = 0;
+      windowStepMs = windowSim = 0;
+    }
+    // Sleep until the next step is owed (or briefly while paused).
+    const double wait = paused_ || atEnd ? 2e-3 : std::max(0.0, (h - owed) / std::max(speed_.load(), 1e-3));
+    if (wait > 2e-4) std::this_thread::sleep_for(std::chrono::duration<double>(std::min(wait, 5e-3)));
+  }
+  publish();
+}
+
+}  // namespace app

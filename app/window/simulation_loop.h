@@ -1,0 +1,95 @@
+#pragma once
+// The physics in a thread of its own: fixed time step, paced to the wall clock times a speed
+// factor, never waiting for the renderer. After steps it publishes a WorldSnapshot into a
+// mutex-protected double buffer; the renderer takes the latest one whenever it draws.
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "app/input/target_driver.h"
+#include "app/input/targets.h"
+#include "app/render/snapshot.h"
+#include "app/run_report.h"
+#include "engine/scene/scene.h"
+#include "engine/solver/world.h"
+
+namespace app {
+
+struct LoopStats {
+  double stepsPerSecond = 0;  ///< over the last second of wall time
+  double realTimeFactor = 0;  ///< simulated seconds per wall second, last second
+  double stepMsMean = 0;      ///< mean wall time of a step, last second [ms]
+};
+
+class SimulationLoop {
+ public:
+  // stopAt: pause when the simulated time reaches it (the --duration of a window session).
+  SimulationLoop(const engine::Scene& scene, std::optional<double> stopAt);
+  ~SimulationLoop();
+  SimulationLoop(const SimulationLoop&) = delete;
+  SimulationLoop& operator=(const SimulationLoop&) = delete;
+
+  void start();
+  void stop();
+
+  void setPaused(bool paused) { paused_ = paused; }
+  bool paused() const { return paused_; }
+  void requestStep() { stepRequests_.fetch_add(1); }
+  void requestReset() { resetRequested_ = true; }
+  void setSpeed(double speed) { speed_ = speed; }
+  double speed() const { return speed_; }
+
+  // The input side: the targets the physics applies from its next step on.
+  void setTargets(const TargetPair& targets);
+  TargetPair initialTargets() const { return initialTargets_; }
+  std::array<bool, 2> holding() const;
+
+  // Copies the latest snapshot into `out` if a newer one was published since `out` was taken;
+  // returns whether it did.
+  bool latest(WorldSnapshot& out);
+  LoopStats stats() const;
+  // The run report of the session since the last reset (call after stop()).
+  const RunReport& report() const { return *report_; }
+  bool failed() const { return failed_; }
+
+ private:
+  void run();
+  void rebuild();
+  void stepOnce();
+  void publish();
+
+  engine::Scene scene_;
+  std::optional<double> stopAt_;
+  std::unique_ptr<engine::World> world_;
+  std::unique_ptr<TargetDriver> driver_;
+  std::unique_ptr<RunReport> report_;
+  TargetPair initialTargets_;
+
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+  std::atomic<bool> paused_{false};
+  std::atomic<bool> resetRequested_{false};
+  std::atomic<int> stepRequests_{0};
+  std::atomic<double> speed_{1.0};
+  std::atomic<bool> failed_{false};
+
+  mutable std::mutex targetMutex_;
+  TargetPair targets_;
+  std::array<bool, 2> holding_{false, false};
+
+  // Double buffer: the physics fills back_ without a lock and swaps it in under the lock.
+  mutable std::mutex snapshotMutex_;
+  WorldSnapshot front_, back_;
+  std::uint64_t frontVersion_ = 0;
+  std::uint64_t takenVersion_ = 0;
+
+  mutable std::mutex statsMutex_;
+  LoopStats stats_;
+  double lastStepMs_ = 0;
+};
+
+}  // namespace app

@@ -1,0 +1,81 @@
+#include "app/input/target_driver.h"
+
+#include <gtest/gtest.h>
+
+namespace app {
+namespace {
+
+engine::World pendulum() {
+  engine::WorldDef def;
+  engine::World world(def);
+  engine::ThreadDef t;
+  t.length = 0.12;
+  t.segments = 12;
+  t.clamps.push_back({0, true, false});
+  world.createThread(t);
+  return world;
+}
+
+TEST(target_driver, ClosedJawHoldsTheEndAndMovesItToTheTarget) {
+  engine::World world = pendulum();
+  TargetDriver driver(world);
+  EXPECT_EQ(driver.binding(Hand::Left).node, 0);
+  EXPECT_EQ(driver.binding(Hand::Right).node, 12);
+  TargetPair targets = driver.initialTargets(world);
+  EXPECT_NEAR((targets[1].position - engine::Vec3(0.12, 0, 0)).norm(), 0, 1e-12);
+  // Right jaw closed, target 2 cm in and 2 cm up (the thread slackens): the end follows at
+  // most maxSpeed and then stays there.
+  targets[1].jaw = 0;
+  targets[1].position += engine::Vec3(-0.02, 0, 0.02);
+  for (int i = 0; i < 200; ++i) {
+    driver.apply(targets, world);
+    world.step();
+    driver.afterStep(world);
+  }
+  EXPECT_TRUE(driver.holding(Hand::Right));
+  EXPECT_NEAR((world.threads()[0].nodes().back().x - targets[1].position).norm(), 0, 1e-9);
+  // Opened: released, it falls.
+  targets[1].jaw = kJawOpen;
+  for (int i = 0; i < 100; ++i) {
+    driver.apply(targets, world);
+    world.step();
+  }
+  EXPECT_FALSE(driver.holding(Hand::Right));
+  EXPECT_LT(world.threads()[0].nodes().back().x.z(), 0.0);
+  EXPECT_TRUE(world.threads()[0].nodes()[0].fixedPosition);  // the clamp is untouched
+}
+
+TEST(target_driver, PulledPastRuptureTheHandKeepsItsPiece) {
+  engine::World world = pendulum();
+  TargetDriver driver(world);
+  TargetPair targets = driver.initialTargets(world);
+  targets[1].jaw = 0;
+  targets[1].position += engine::Vec3(0.02, 0, 0);  // the straight thread must stretch: it breaks
+  for (int i = 0; i < 100; ++i) {
+    driver.apply(targets, world);
+    world.step();
+    driver.afterStep(world);
+  }
+  ASSERT_GE(world.threads().size(), 2u);
+  const NodeBinding& b = driver.binding(Hand::Right);
+  ASSERT_GT(b.thread, 0);
+  EXPECT_EQ(b.node, world.threads()[b.thread].nodeCount() - 1);
+  EXPECT_NEAR((world.threads()[b.thread].nodes().back().x - targets[1].position).norm(), 0, 1e-9);
+  EXPECT_EQ(driver.binding(Hand::Left).thread, 0);
+}
+
+TEST(target_driver, OpenJawsLeaveTheSceneAlone) {
+  engine::World a = pendulum(), b = pendulum();
+  TargetDriver driver(a);
+  TargetPair targets = driver.initialTargets(a);
+  targets[0].position += engine::Vec3(0.05, 0, 0);
+  for (int i = 0; i < 50; ++i) {
+    driver.apply(targets, a);
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(a.stateHash(), b.stateHash());
+}
+
+}  // namespace
+}  // namespace app

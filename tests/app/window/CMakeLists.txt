@@ -1,0 +1,6 @@
+# The window under Xvfb: it opens, draws frames with the panel, takes a screenshot and exits.
+suturesim_test(app_window_test
+  SOURCES window_test.cpp
+  LIBS suturesim_render)
+target_compile_definitions(app_window_test PRIVATE SUTURESIM_BINARY="$<TARGET_FILE:suturesim>")
+add_dependencies(app_window_test suturesim)
