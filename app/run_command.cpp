@@ -66,6 +66,7 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
                 const ColorCues& cues, std::ostream& out, std::ostream& err) {
   engine::World world(scene.world);
   for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
+  for (const engine::Shape& s : scene.shapes) world.addShape(s);
   RunReport report(scene, duration);
 
   const bool video = !options.video.empty(), shot = !options.screenshot.empty();

@@ -27,6 +27,7 @@ SimulationLoop::~SimulationLoop() { stop(); }
 void SimulationLoop::rebuild() {
   world_ = std::make_unique<engine::World>(scene_.world);
   for (const engine::ThreadDef& t : scene_.threads) world_->createThread(t);
+  for (const engine::Shape& s : scene_.shapes) world_->addShape(s);
   driver_ = std::make_unique<TargetDriver>(*world_);
   report_ = std::make_unique<RunReport>(scene_, stopAt_.value_or(scene_.duration));
   initialTargets_ = driver_->initialTargets(*world_);
