@@ -5,6 +5,7 @@ add_library(suturesim_engine
   thread/beam_element.cpp
   thread/length_constraint.cpp
   thread/thread.cpp
+  thread/initial_shape.cpp
   solver/thread_solver.cpp
   solver/world.cpp
   solver/gauss_seidel.cpp

@@ -37,7 +37,9 @@ Real minimiseAlongCurve(const CubicBezier& c, Distance&& distance) {
       f2 = distance(c.position(x2));
     }
   }
-  const Real u = 0.5 * (lo + hi);
+  Real u = 0.5 * (lo + hi);
+  if (u < 1e-6) u = 0;  // end points exactly, so that joint duplicates are recognised
+  if (u > 1 - 1e-6) u = 1;
   return distance(c.position(u)) <= bestD ? u : Real(best) / kCurveSamples;
 }
 
@@ -51,6 +53,15 @@ Aabb curveBox(const CubicBezier& c) {
 // of that successor: keep one.
 bool duplicateAtJoint(const Thread& t, int segment, Real u) {
   return u >= 1 && segment + 1 < t.segmentCount();
+}
+
+// Two points of one thread can only touch if the thread between them can bend round: they must
+// be at least pi r apart along it (a fold of radius r). Segments closer than that in index are
+// never a pair; adjacent ones never are.
+int minimumGap(const Thread& t) {
+  const Real l = t.segmentCount() > 0 ? t.restLength(0) : 1;
+  const Real r = 0.5 * t.material().collisionDiameter;
+  return 1 + std::max(1, static_cast<int>(std::ceil(kPi * r / l)));
 }
 
 }  // namespace
@@ -95,46 +106,69 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
   auto radius = [&](int thread) { return 0.5 * threads[thread].material().collisionDiameter; };
   auto margin = [&](int thread) { return (s.margin > 0 ? s.margin : radius(thread)) + sweep; };
 
-  // Thread-thread: closest points of the two curves (section 3.4.2), gap of eq. 15.
+  // Thread-thread (section 3.4.1-3.4.2): edge-edge contacts at interior closest points of two
+  // segment curves, and vertex-edge contacts of each segment's start node (and the thread's last
+  // node) against the other curve, so that every node is held as well as the curves between.
   if (s.selfContact) {
     for (int ka = 0; ka < threadCount; ++ka) {
       for (int kb = ka; kb < threadCount; ++kb) {
-        if (ka == kb) trees_[ka].selfPairs(pairs_);
+        if (ka == kb) trees_[ka].selfPairs(minimumGap(threads[ka]), pairs_);
         else trees_[ka].crossPairs(trees_[kb], pairs_);
-        for (const auto& [i, j] : pairs_) {
-          const CurvePair cp = s.polyline
-                                   ? [&] {
-                                       const auto& c1 = curves[ka][i].p;
-                                       const auto& c2 = curves[kb][j].p;
-                                       const SegmentPair sp = closestPointsBetweenSegments(c1[0], c1[3], c2[0], c2[3]);
-                                       return CurvePair{sp.s, sp.t, sp.distance};
-                                     }()
-                                   : closestPointsBetweenCurves(curves[ka][i], curves[kb][j]);
-          const Real clearance = radius(ka) + radius(kb) + s.tolerance;
-          if (cp.distance - clearance > margin(ka) + margin(kb)) continue;
-          if (duplicateAtJoint(threads[ka], i, cp.u) || duplicateAtJoint(threads[kb], j, cp.v)) continue;
+        const Real clearance = radius(ka) + radius(kb) + s.tolerance;
+        const Real reach = margin(ka) + margin(kb);
+        auto add = [&](int i, Real u, int j, Real v) {
+          const Vec3 pa = curves[ka][i].position(u), pb = curves[kb][j].position(v);
+          const Vec3 d = pa - pb;
+          const Real dist = d.norm();
+          if (dist - clearance > reach) return;
           Contact c;
-          c.a = {ka, i, cp.u};
-          c.b = {kb, j, cp.v};
-          c.pointA = curves[ka][i].position(cp.u);
-          c.pointB = curves[kb][j].position(cp.v);
-          const Vec3 d = c.pointA - c.pointB;
-          if (cp.distance > 1e-12) {
-            c.normal = d / cp.distance;
+          c.a = {ka, i, u};
+          c.b = {kb, j, v};
+          c.pointA = pa;
+          c.pointB = pb;
+          if (dist > 1e-12) {
+            c.normal = d / dist;
           } else {  // centrelines cross: push apart across both tangents
-            const Vec3 n = curves[ka][i].tangent(cp.u).cross(curves[kb][j].tangent(cp.v));
-            c.normal = n.norm() > 1e-300 ? Vec3(n.normalized()) : curves[ka][i].tangent(cp.u).unitOrthogonal();
+            const Vec3 n = curves[ka][i].tangent(u).cross(curves[kb][j].tangent(v));
+            c.normal = n.norm() > 1e-300 ? Vec3(n.normalized()) : curves[ka][i].tangent(u).unitOrthogonal();
           }
           c.gap = c.normal.dot(d) - clearance;
           c.friction = s.threadFriction;
           out.push_back(c);
+        };
+        // A vertex at parameter w of a segment is the thread's own node if w is 0, or 1 on the
+        // last segment; the other vertices belong to the neighbouring segment's test.
+        auto ownsVertex = [&](int thread, int seg, Real w) {
+          return w == 0 || (w == 1 && seg + 1 == threads[thread].segmentCount());
+        };
+        for (const auto& [i, j] : pairs_) {
+          if (s.polyline) {
+            const auto& c1 = curves[ka][i].p;
+            const auto& c2 = curves[kb][j].p;
+            const SegmentPair sp = closestPointsBetweenSegments(c1[0], c1[3], c2[0], c2[3]);
+            if ((sp.s > 0 && sp.s < 1 && sp.t > 0 && sp.t < 1)) add(i, sp.s, j, sp.t);
+          } else {
+            const CurvePair cp = closestPointsBetweenCurves(curves[ka][i], curves[kb][j]);
+            if (cp.u > 0 && cp.u < 1 && cp.v > 0 && cp.v < 1) add(i, cp.u, j, cp.v);
+          }
+          for (Real w : {0.0, 1.0}) {
+            if (ownsVertex(ka, i, w)) {
+              const CurvePoint cp = closestPointOnCurve(curves[kb][j], curves[ka][i].position(w));
+              if (!duplicateAtJoint(threads[kb], j, cp.u)) add(i, w, j, cp.u);
+            }
+            if (ownsVertex(kb, j, w)) {
+              const CurvePoint cp = closestPointOnCurve(curves[ka][i], curves[kb][j].position(w));
+              if (cp.u > 0 && cp.u < 1) add(i, cp.u, j, w);  // vertex-vertex was added above
+            }
+          }
         }
       }
     }
   }
 
-  // Thread-shape: the curve point of least signed distance to the shape, one per segment and
-  // shape (per triangle for meshes, keeping the closest).
+  // Thread-shape: vertex contacts at each segment's start node (and the thread's last node) and
+  // the interior curve point of least signed distance, per segment and shape (per triangle for
+  // meshes, keeping the closest).
   for (int sh = 0; sh < static_cast<int>(shapes.size()); ++sh) {
     const Shape& shape = shapes[sh];
     const auto [lo, hi] = shape.bounds();
@@ -147,39 +181,43 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
       const Real clearance = radius(k) + s.tolerance;
       for (int i : hits_) {
         const CubicBezier& curve = curves[k][i];
-        Contact best;
-        best.gap = 1e300;
-        auto consider = [&](int triangle, auto&& surface) {
-          const Real u = minimiseAlongCurve(curve, [&](const Vec3& x) { return surface(x).distance; });
-          const Vec3 p = curve.position(u);
-          const SurfacePoint sp = surface(p);
-          const Real gap = sp.distance - clearance;
-          if (gap < best.gap) {
-            best.a = {k, i, u};
-            best.shape = sh;
-            best.triangle = triangle;
-            best.pointA = p;
-            best.pointB = sp.point;
-            best.normal = sp.normal;
-            best.gap = gap;
-          }
-        };
+        std::vector<int> triangles{-1};
         if (shape.type == ShapeType::Mesh) {
           Aabb local;  // the segment box in the mesh's coordinates
-          for (int c = 0; c < 8; ++c) {
-            const Vec3 corner((c & 1 ? boxes_[k][i].hi : boxes_[k][i].lo).x(), (c & 2 ? boxes_[k][i].hi : boxes_[k][i].lo).y(),
-                              (c & 4 ? boxes_[k][i].hi : boxes_[k][i].lo).z());
-            local.grow(shape.pose.toLocal(corner));
-          }
-          std::vector<int> triangles;
+          const Aabb& b = boxes_[k][i];
+          for (int c = 0; c < 8; ++c)
+            local.grow(shape.pose.toLocal(Vec3((c & 1 ? b.hi : b.lo).x(), (c & 2 ? b.hi : b.lo).y(), (c & 4 ? b.hi : b.lo).z())));
           shape.mesh->query(local, triangles);
-          for (int t : triangles) consider(t, [&](const Vec3& x) { return shape.closestOnTriangle(t, x); });
-        } else {
-          consider(-1, [&](const Vec3& x) { return shape.closest(x); });
         }
-        if (best.gap > margin(k) || duplicateAtJoint(threads[k], i, best.a.u)) continue;
-        best.friction = shape.friction;
-        out.push_back(best);
+        auto surface = [&](int triangle, const Vec3& x) {
+          return triangle < 0 ? shape.closest(x) : shape.closestOnTriangle(triangle, x);
+        };
+        // Per parameter kind (start vertex, interior, end vertex): the closest over the triangles.
+        Contact best[3];
+        for (Contact& c : best) c.gap = 1e300;
+        auto consider = [&](int slot, int triangle, Real u) {
+          const Vec3 p = curve.position(u);
+          const SurfacePoint sp = surface(triangle, p);
+          const Real gap = sp.distance - clearance;
+          if (gap >= best[slot].gap) return;
+          Contact& c = best[slot];
+          c.a = {k, i, u};
+          c.shape = sh;
+          c.triangle = triangle;
+          c.pointA = p;
+          c.pointB = sp.point;
+          c.normal = sp.normal;
+          c.gap = gap;
+          c.friction = shape.friction;
+        };
+        for (int t : triangles) {
+          consider(0, t, 0);
+          if (i + 1 == threads[k].segmentCount()) consider(2, t, 1);
+          const Real u = minimiseAlongCurve(curve, [&](const Vec3& x) { return surface(t, x).distance; });
+          if (u > 0 && u < 1) consider(1, t, u);
+        }
+        for (const Contact& c : best)
+          if (c.gap <= margin(k)) out.push_back(c);
       }
     }
   }

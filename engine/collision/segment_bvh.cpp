@@ -37,45 +37,42 @@ void SegmentBvh::refit(const std::vector<Aabb>& leafBoxes) {
   }
 }
 
-void SegmentBvh::selfPairs(std::vector<std::pair<int, int>>& out) const {
+void SegmentBvh::selfPairs(int minGap, std::vector<std::pair<int, int>>& out) const {
   out.clear();
-  if (!nodes_.empty()) selfRecurse(0, out);
+  if (!nodes_.empty()) selfRecurse(0, minGap, out);
 }
 
-void SegmentBvh::selfRecurse(int node, std::vector<std::pair<int, int>>& out) const {
+void SegmentBvh::selfRecurse(int node, int minGap, std::vector<std::pair<int, int>>& out) const {
   const Node& n = nodes_[node];
   if (n.left < 0) return;
-  selfRecurse(n.left, out);
-  selfRecurse(n.right, out);
-  crossRecurse(*this, n.left, n.right, true, out);
+  selfRecurse(n.left, minGap, out);
+  selfRecurse(n.right, minGap, out);
+  crossRecurse(*this, n.left, n.right, minGap, out);
 }
 
 void SegmentBvh::crossPairs(const SegmentBvh& other, std::vector<std::pair<int, int>>& out) const {
   out.clear();
-  if (!nodes_.empty() && !other.nodes_.empty()) crossRecurse(other, 0, 0, false, out);
+  if (!nodes_.empty() && !other.nodes_.empty()) crossRecurse(other, 0, 0, 0, out);
 }
 
-void SegmentBvh::crossRecurse(const SegmentBvh& bTree, int a, int b, bool self,
+void SegmentBvh::crossRecurse(const SegmentBvh& bTree, int a, int b, int minGap,
                               std::vector<std::pair<int, int>>& out) const {
   const Node& na = nodes_[a];
   const Node& nb = bTree.nodes_[b];
+  // Within one thread, a's range lies before b's: nothing far enough apart below here.
+  if (minGap > 0 && nb.last - na.first < minGap) return;
   if (!na.box.overlaps(nb.box)) return;
-  // Within one thread, adjacent segments share a node and are never a contact pair.
-  if (self && na.left < 0 && nb.left < 0) {
-    if (nb.first - na.first >= 2) out.emplace_back(na.first, nb.first);
-    return;
-  }
-  if (!self && na.left < 0 && nb.left < 0) {
-    out.emplace_back(na.first, nb.first);
+  if (na.left < 0 && nb.left < 0) {
+    if (minGap == 0 || nb.first - na.first >= minGap) out.emplace_back(na.first, nb.first);
     return;
   }
   const bool splitA = nb.left < 0 || (na.left >= 0 && na.last - na.first >= nb.last - nb.first);
   if (splitA) {
-    crossRecurse(bTree, na.left, b, self, out);
-    crossRecurse(bTree, na.right, b, self, out);
+    crossRecurse(bTree, na.left, b, minGap, out);
+    crossRecurse(bTree, na.right, b, minGap, out);
   } else {
-    crossRecurse(bTree, a, nb.left, self, out);
-    crossRecurse(bTree, a, nb.right, self, out);
+    crossRecurse(bTree, a, nb.left, minGap, out);
+    crossRecurse(bTree, a, nb.right, minGap, out);
   }
 }
 

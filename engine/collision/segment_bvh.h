@@ -18,8 +18,8 @@ class SegmentBvh {
   // Sets the leaf boxes, then refits the inner nodes bottom-up.
   void refit(const std::vector<Aabb>& leafBoxes);
 
-  // Pairs (i, j), i < j - 1, of non-adjacent segments whose boxes overlap, in a fixed order.
-  void selfPairs(std::vector<std::pair<int, int>>& out) const;
+  // Pairs (i, j), j - i >= minGap, of segments whose boxes overlap, in a fixed order.
+  void selfPairs(int minGap, std::vector<std::pair<int, int>>& out) const;
   // Pairs (i, j) of segment i of this tree and j of the other whose boxes overlap.
   void crossPairs(const SegmentBvh& other, std::vector<std::pair<int, int>>& out) const;
   // Segments whose boxes overlap `box`.
@@ -32,8 +32,9 @@ class SegmentBvh {
     int left = -1, right = -1;  // children, -1 for a leaf
   };
   int buildRange(int first, int last);
-  void selfRecurse(int node, std::vector<std::pair<int, int>>& out) const;
-  void crossRecurse(const SegmentBvh& bTree, int a, int b, bool self, std::vector<std::pair<int, int>>& out) const;
+  void selfRecurse(int node, int minGap, std::vector<std::pair<int, int>>& out) const;
+  // minGap > 0: pairs within this tree, at least minGap segments apart.
+  void crossRecurse(const SegmentBvh& bTree, int a, int b, int minGap, std::vector<std::pair<int, int>>& out) const;
 
   std::vector<Node> nodes_;
   std::vector<int> leafNode_;  // node index of each segment's leaf

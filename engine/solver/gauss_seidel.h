@@ -23,11 +23,21 @@ struct ConstraintProblem {
 
 struct ConstraintSolution {
   int iterations = 0;
-  Real residual = 0;  ///< max violation: bilateral |error|, normal max(0, target - J v) [m/s]
+  Real residual = 0;  ///< max violation: bilateral |error|; normal: |target - J v| if active, else max(0, target - J v) [m/s]
 };
 
 // lambda: warm start on entry, impulses on return [N s].
+// The paper's method: robust but slow where rows are strongly coupled, as the contacts of a thread
+// wrapped around an obstacle are through its inextensibility (W is then badly conditioned).
 ConstraintSolution solveProjectedGaussSeidel(const ConstraintProblem& p, int maxIterations, Real tolerance,
                                              VecX& lambda);
+
+// The same problem solved as a box-constrained quadratic program, min 1/2 l^T W l + (base -
+// target)^T l with 0 <= lambda_n and |lambda_t| <= mu lambda_n per tangent row (a friction
+// pyramid whose first axis follows the sliding direction), by a primal-dual active set method
+// (Hintermueller, Ito and Kunisch 2002): exact solves on the free rows, a handful of iterations.
+// The friction bounds follow the normal impulses in an outer loop; a few Gauss-Seidel sweeps
+// with the Coulomb disk finish. Bilateral rows are always free.
+ConstraintSolution solveActiveSet(const ConstraintProblem& p, int maxIterations, Real tolerance, VecX& lambda);
 
 }  // namespace engine

@@ -16,6 +16,7 @@ struct StepReport {
   bool diverged = false;    ///< non-finite values or speeds beyond any physical motion
   bool solverFailed = false;  ///< a factorisation met a zero or non-finite pivot (state kept)
   int breaks = 0;           ///< threads that broke in this step (see World::breakEvents)
+  int substeps = 1;         ///< violent steps are subdivided (World::step)
   int contacts = 0;         ///< contacts found at the start of the step
   Real maxThreadPenetration = 0;  ///< deepest overlap of two thread surfaces [m]
   Real maxShapePenetration = 0;   ///< deepest overlap of a thread with a shape [m]

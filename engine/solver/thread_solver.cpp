@@ -211,22 +211,49 @@ void ThreadSolver::responses(const std::vector<std::vector<RowEntry>>& columns,
 }
 
 void ThreadSolver::projectLengths(Thread& thread) {
-  // Post-stabilisation (Cline and Pai 2003): one more solve with the factored KKT matrix,
-  // [A H^T; H -C'] [dq; nu] = [0; -Phi(q+)], moves the nodes back onto the rigid length
+  // Post-stabilisation (Cline and Pai 2003): solves with the KKT matrix,
+  // [A H^T; H -C'] [dq; nu] = [0; -Phi(q+)], move the nodes back onto the rigid length
   // constraints in the metric of A without touching the velocities, so the correction adds no
-  // energy. Compliant constraints keep their stretch.
+  // energy. Compliant constraints keep their stretch. One solve with the step's factors is enough
+  // for ordinary motion; after a violent step (a coiled thread released, a fast pull) H is
+  // re-linearised at the corrected nodes and the projection repeated.
+  constexpr int kMaxProjections = 4;
+  constexpr Real kProjectionTolerance = 1e-7;  // relative length error that needs no second pass
   const int n = thread.nodeCount();
   const int m = static_cast<int>(H_.size());
   auto& nodes = thread.nodes();
-  for (int i = 0; i < n; ++i) kktX_[i].setZero();
-  for (int i = 0; i < m; ++i) {
-    if (thread.segments()[i].compliance > 0) continue;
-    kktX_[i](6) = -(thread.segmentLength(i) - thread.restLength(i));
-  }
-  kkt_.solve(kktX_);
-  for (int i = 0; i < n; ++i) {
-    nodes[i].x += kktX_[i].head<3>();
-    nodes[i].q = (expQuat(kktX_[i].segment<3>(3)) * nodes[i].q).normalized();
+  for (int pass = 0; pass < kMaxProjections; ++pass) {
+    Real worst = 0;
+    for (int i = 0; i < n; ++i) kktX_[i].setZero();
+    for (int i = 0; i < m; ++i) {
+      if (thread.segments()[i].compliance > 0) continue;
+      const Real error = thread.segmentLength(i) - thread.restLength(i);
+      worst = std::max(worst, std::abs(error) / thread.restLength(i));
+      kktX_[i](6) = -error;
+    }
+    if (pass > 0 && worst < kProjectionTolerance) return;
+    if (pass > 0) {
+      // New constraint rows at the corrected configuration, same A.
+      for (int i = 0; i < m; ++i) {
+        const NodeFrame n0 = nodes[i].frame(), n1 = nodes[i + 1].frame();
+        Row12 H = thread.lengthConstraint() == LengthConstraintKind::Chord
+                      ? chordConstraint(n0, n1).H
+                      : lengthConstraint(n0, n1, thread.restLength(i)).H;
+        for (int d = 0; d < kNodeDofs; ++d) {
+          if (fixedMask_[i](d) != 0) H(d) = 0;
+          if (fixedMask_[i + 1](d) != 0) H(6 + d) = 0;
+        }
+        kkt_.diag(i).block<1, 6>(6, 0) = H.head<6>();
+        kkt_.diag(i).block<6, 1>(0, 6) = H.head<6>().transpose();
+        kkt_.lower(i).block<6, 1>(0, 6) = H.tail<6>().transpose();
+      }
+      if (!kkt_.factorize()) return;
+    }
+    kkt_.solve(kktX_);
+    for (int i = 0; i < n; ++i) {
+      nodes[i].x += kktX_[i].head<3>();
+      nodes[i].q = (expQuat(kktX_[i].segment<3>(3)) * nodes[i].q).normalized();
+    }
   }
 }
 

@@ -44,6 +44,16 @@ int curvePointEntries(const Thread& t, const CurveLocation& at, const Vec3& d, R
 
 }  // namespace
 
+std::pair<Vec3, Vec3> World::contactTangents(const Contact& c) const {
+  // The first tangent follows thread a, so that sliding along the thread meets the friction
+  // pyramid's face, not its corner.
+  const Thread& t = threads_[c.a.thread];
+  const Vec3 along = contactCurve(t, c.a.segment, def_.contact.polyline).tangent(c.a.u);
+  Vec3 t1 = along - along.dot(c.normal) * c.normal;
+  t1 = t1.norm() > 1e-12 * along.norm() ? Vec3(t1.normalized()) : c.normal.unitOrthogonal();
+  return {t1, c.normal.cross(t1)};
+}
+
 int World::createThread(const ThreadDef& def) {
   threads_.emplace_back(def);
   return static_cast<int>(threads_.size()) - 1;
@@ -54,8 +64,7 @@ int World::addShape(const Shape& shape) {
   return static_cast<int>(shapes_.size()) - 1;
 }
 
-void World::buildRows() {
-  const Real h = def_.timeStep;
+void World::buildRows(Real h) {
   const ContactSettings& cs = def_.contact;
   rows_.clear();
   std::vector<RowKind> kind;
@@ -81,7 +90,7 @@ void World::buildRows() {
 
   // Contacts, eq. 19-22: a normal row and two tangent rows each.
   for (const Contact& c : contacts_) {
-    const Vec3 t1 = c.normal.unitOrthogonal(), t2 = c.normal.cross(t1);
+    const auto [t1, t2] = contactTangents(c);
     const Vec3 dirs[3] = {c.normal, t1, t2};
     const auto found = warmStart_.find(c.key());
     for (int d = 0; d < 3; ++d) {
@@ -110,7 +119,7 @@ void World::buildRows() {
   lambda_ = Eigen::Map<VecX>(warm.data(), R);
 }
 
-void World::solveContacts(StepReport& report) {
+void World::solveContacts(const WorldDef& def, StepReport& report) {
   const int R = static_cast<int>(rows_.size());
   const int K = static_cast<int>(threads_.size());
   problem_.W.setZero(R, R);
@@ -144,8 +153,10 @@ void World::solveContacts(StepReport& report) {
           problem_.W(rowsOf[k][rr], rowsOf[k][c]) += e.J.dot(dvResp[k][e.node].col(c));
   }
 
-  const SolverSettings& s = def_.solver;
-  const ConstraintSolution sol = solveProjectedGaussSeidel(problem_, s.maxIterations, s.tolerance, lambda_);
+  const SolverSettings& s = def.solver;
+  const ConstraintSolution sol = s.method == ConstraintSolver::Direct
+                                     ? solveActiveSet(problem_, s.maxIterations, s.tolerance, lambda_)
+                                     : solveProjectedGaussSeidel(problem_, s.maxIterations, s.tolerance, lambda_);
   report.iterations = sol.iterations;
   report.residual = std::max(report.residual, sol.residual);
 
@@ -171,7 +182,7 @@ void World::solveContacts(StepReport& report) {
   std::map<std::uint64_t, Vec3> warm;
   for (Contact& c : contacts_) {
     c.impulse = lambda_.segment<3>(r);
-    const Vec3 t1 = c.normal.unitOrthogonal(), t2 = c.normal.cross(t1);
+    const auto [t1, t2] = contactTangents(c);
     warm[c.key()] = c.impulse(0) * c.normal + c.impulse(1) * t1 + c.impulse(2) * t2;
     r += 3;
   }
@@ -179,20 +190,83 @@ void World::solveContacts(StepReport& report) {
 }
 
 StepReport World::step() {
-  StepReport report;
   breakEvents_.clear();
+  StepReport report = advance(def_.timeStep, 0);
+  ++steps_;
+  report.time = time_;
+  return report;
+}
+
+StepReport World::advance(Real h, int depth) {
+  // Backward Euler linearised once is only as good as its linearisation: a step in which nodes
+  // turn or travel far (a coiled thread released, a whip) is redone as two half steps, down to
+  // an eighth of h. The criterion depends on the state alone, so replays stay deterministic.
+  constexpr int kMaxDepth = 3;
+  constexpr Real kMaxTurn = 0.3;  // rotation of a node or of a segment's chord in one step [rad]
+  WorldDef def = def_;
+  def.timeStep = h;
+  std::vector<Thread> saved;
+  std::map<std::uint64_t, Vec3> savedWarm;
+  const Real savedTime = time_;
+  const std::size_t savedEvents = breakEvents_.size();
+  if (depth < kMaxDepth) saved = threads_, savedWarm = warmStart_;
+  StepReport report = stepOnce(def);
+  report.substeps = 1;
+  if (depth >= kMaxDepth) return report;
+  bool violent = report.nanCount > 0 || report.solverFailed;
+  for (const Thread& t : threads_) {
+    const auto& nodes = t.nodes();
+    for (const ThreadNode& n : nodes) violent |= n.w.norm() * h > kMaxTurn;
+    for (int i = 0; i < t.segmentCount(); ++i) {
+      const Vec3 chord = nodes[i + 1].x - nodes[i].x;
+      violent |= (nodes[i + 1].v - nodes[i].v).cross(chord).norm() * h > kMaxTurn * chord.squaredNorm();
+    }
+  }
+  if (!violent) return report;
+  threads_ = std::move(saved);
+  warmStart_ = std::move(savedWarm);
+  time_ = savedTime;
+  breakEvents_.resize(savedEvents);
+  const StepReport a = advance(0.5 * h, depth + 1);
+  const StepReport b = advance(0.5 * h, depth + 1);
+  return merge(a, b);
+}
+
+StepReport World::merge(const StepReport& a, const StepReport& b) {
+  StepReport r = b;
+  r.maxElongation = std::max(a.maxElongation, b.maxElongation);
+  r.maxTension = std::max(a.maxTension, b.maxTension);
+  r.iterations = std::max(a.iterations, b.iterations);
+  r.residual = std::max(a.residual, b.residual);
+  r.nanCount = a.nanCount + b.nanCount;
+  r.diverged = a.diverged || b.diverged;
+  r.solverFailed = a.solverFailed || b.solverFailed;
+  r.breaks = a.breaks + b.breaks;
+  r.contacts = std::max(a.contacts, b.contacts);
+  r.maxThreadPenetration = std::max(a.maxThreadPenetration, b.maxThreadPenetration);
+  r.maxShapePenetration = std::max(a.maxShapePenetration, b.maxShapePenetration);
+  r.substeps = a.substeps + b.substeps;
+  return r;
+}
+
+StepReport World::stepOnce(const WorldDef& def) {
+  StepReport report;
   const int K = static_cast<int>(threads_.size());
   solvers_.resize(K);
   prepared_.assign(K, 0);
   Real fastest = 0;
   for (int k = 0; k < K; ++k) {
-    prepared_[k] = solvers_[k].prepare(threads_[k], def_, time_, k);
+    prepared_[k] = solvers_[k].prepare(threads_[k], def, time_, k);
     report.solverFailed |= !prepared_[k];
     for (const ThreadNode& n : threads_[k].nodes()) fastest = std::max(fastest, n.v.norm());
   }
 
-  // Contacts at the start-of-step positions, reaching as far as any point can move in the step.
-  detector_.detect(threads_, shapes_, def_.contact, 2 * def_.timeStep * fastest, contacts_);
+  // Contacts at the start-of-step positions, reaching as far as any point can move in the step
+  // (up to a few segments: beyond that the step is subdivided anyway).
+  Real longest = 0;
+  for (const Thread& t : threads_)
+    for (int i = 0; i < t.segmentCount(); ++i) longest = std::max(longest, t.restLength(i));
+  detector_.detect(threads_, shapes_, def.contact, std::min(2 * def.timeStep * fastest, 2 * longest), contacts_);
   contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
                                  [this](const Contact& c) {
                                    return !prepared_[c.a.thread] || (c.threadThread() && !prepared_[c.b.thread]);
@@ -208,16 +282,16 @@ StepReport World::step() {
   dv_.assign(K, {});
   dmu_.assign(K, {});
   lengthImpulse_.assign(K, {});
-  buildRows();
+  buildRows(def.timeStep);
   report.iterations = 1;
-  if (!rows_.empty()) solveContacts(report);
+  if (!rows_.empty()) solveContacts(def, report);
   if (contacts_.empty()) warmStart_.clear();
 
   for (int k = 0; k < K; ++k) {
     if (!prepared_[k]) continue;
     Thread& thread = threads_[k];
     const std::vector<ThreadNode> before = thread.nodes();
-    const ThreadStepResult r = solvers_[k].finish(thread, def_, dv_[k], dmu_[k], lengthImpulse_[k]);
+    const ThreadStepResult r = solvers_[k].finish(thread, def, dv_[k], dmu_[k], lengthImpulse_[k]);
     if (!stateFinite(thread)) {
       // Keep the last good state; the caller decides what to do about it.
       thread.nodes() = before;
@@ -230,8 +304,7 @@ StepReport World::step() {
     for (const ThreadNode& n : thread.nodes())
       if (n.v.norm() > kDivergenceSpeed) report.diverged = true;
   }
-  time_ += def_.timeStep;
-  ++steps_;
+  time_ += def.timeStep;
   breakThreads(report);
 
   for (const Thread& thread : threads_) {
@@ -263,8 +336,8 @@ void World::breakThreads(StepReport& report) {
     Thread tail = threads_[k].splitAt(worst);
     threads_.push_back(std::move(tail));
     breakEvents_.push_back(BreakEvent{time_, k, static_cast<int>(threads_.size()) - 1, worst, worstTension});
+    ++report.breaks;
   }
-  report.breaks = static_cast<int>(breakEvents_.size());
 }
 
 Energy World::energy() const {

@@ -49,8 +49,12 @@ class World {
   std::uint64_t stateHash() const;
 
  private:
-  void buildRows();
-  void solveContacts(StepReport& report);
+  StepReport advance(Real h, int depth);
+  StepReport stepOnce(const WorldDef& def);
+  static StepReport merge(const StepReport& a, const StepReport& b);
+  void buildRows(Real h);
+  std::pair<Vec3, Vec3> contactTangents(const Contact& c) const;
+  void solveContacts(const WorldDef& def, StepReport& report);
   void breakThreads(StepReport& report);
 
   WorldDef def_;

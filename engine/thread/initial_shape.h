@@ -7,13 +7,14 @@
 
 namespace engine {
 
-// A helix around `axis` through `start`: radius and pitch (rise per turn) [m], `length` of curve.
+// A helix around `axis` through `start`: radius and pitch (rise per turn) [m]; the polyline is
+// `length` long (finely sampled, then cut to length).
 std::vector<Vec3> helixCenterline(const Vec3& start, const Vec3& axis, Real radius, Real pitch, Real length);
 
 // A loosely tied overhand knot (an open trefoil) centred at `center`, its loop about `size`
-// across [m], with straight tails along -x and +x so that the whole curve is `length` long.
+// across [m], with straight tails along -z and +z so that the whole curve is `length` long.
 // The strands keep at least `clearance` between their centrelines. Fails (returns empty) when
-// `length` is too short for the knot.
+// `length` is too short for the knot or the clearance cannot be met.
 std::vector<Vec3> overhandKnotCenterline(const Vec3& center, Real size, Real length, Real clearance);
 
 // Arc length of a polyline.

@@ -156,19 +156,16 @@ TEST(scene_thread_shape, HelixCentrelineIsAsLongAsTheThread) {
   EXPECT_NEAR(polylineLength(u.centerline) / u.length, 1.0, 1e-9);
 }
 
-// Disabled: engine::overhandKnotCenterline (engine/thread/initial_shape.cpp) samples the trefoil
-// over a whole period, so its two "open" ends are the same point and no knot keeps any clearance;
-// the loader then rejects every knot (its own clearance check). Enable once the engine is fixed.
-TEST(scene_thread_shape, DISABLED_KnotKeepsItsClearance) {
+TEST(scene_thread_shape, KnotKeepsItsClearance) {
   const Scene s = loadOk(kGood + "knots.yaml");
   ASSERT_EQ(s.threads.size(), 2u);
   const ThreadDef& t = s.threads[0];
   ASSERT_FALSE(t.centerline.empty());
   EXPECT_GE(polylineLength(t.centerline), t.length * (1 - 1e-9));
   EXPECT_GE(polylineSelfDistance(t.centerline, 0.5 * 0.012), 0.001);
-  // Tails along -x and +x around the centre.
-  EXPECT_LT(t.centerline.front().x(), 0);
-  EXPECT_GT(t.centerline.back().x(), 0);
+  // Tails along -z and +z around the centre.
+  EXPECT_LT(t.centerline.front().z(), 0.05 - 0.01);
+  EXPECT_GT(t.centerline.back().z(), 0.05 + 0.01);
   // Without a clearance: three collision diameters.
   const ThreadDef& d = s.threads[1];
   ASSERT_FALSE(d.centerline.empty());
