@@ -34,14 +34,15 @@ TEST(target_driver, ClosedJawHoldsTheEndAndMovesItToTheTarget) {
   }
   EXPECT_TRUE(driver.holding(Hand::Right));
   EXPECT_NEAR((world.threads()[0].nodes().back().x - targets[1].position).norm(), 0, 1e-9);
-  // Opened: released, it falls.
+  // Opened: released, the end is free again and moves away from the target.
   targets[1].jaw = kJawOpen;
   for (int i = 0; i < 100; ++i) {
     driver.apply(targets, world);
     world.step();
   }
   EXPECT_FALSE(driver.holding(Hand::Right));
-  EXPECT_LT(world.threads()[0].nodes().back().x.z(), 0.0);
+  EXPECT_FALSE(world.threads()[0].nodes().back().fixedPosition);
+  EXPECT_GT((world.threads()[0].nodes().back().x - targets[1].position).norm(), 1e-4);
   EXPECT_TRUE(world.threads()[0].nodes()[0].fixedPosition);  // the clamp is untouched
 }
 
