@@ -64,45 +64,72 @@ ConstraintSolution solveProjectedGaussSeidel(const ConstraintProblem& p, int max
 
 namespace {
 
-// Box QP min 1/2 x^T W x + c^T x, lo <= x <= hi, by primal-dual active sets; returns iterations.
+// Box QP min 1/2 x^T W x + c^T x, lo <= x <= hi (W positive semi-definite), by the primal
+// active set method (Nocedal and Wright, 16.5): every iterate is feasible and the objective never
+// rises, so it cannot cycle; each iteration solves the free rows exactly. Returns iterations.
 int solveBoxQp(const MatX& W, const VecX& c, const VecX& lo, const VecX& hi, VecX& x, int maxIterations) {
   const int n = static_cast<int>(c.size());
-  std::vector<signed char> state(n, 2), previous(n, 3);  // -1 at lo, +1 at hi, 0 free
-  std::vector<int> freeRows, fixedRows;
+  // -1: held at lo, +1: held at hi, 0: free. Start from the warm start's own bounds.
+  std::vector<signed char> state(n, 0);
+  for (int i = 0; i < n; ++i) {
+    x(i) = std::clamp(x(i), lo(i), hi(i));
+    if (x(i) <= lo(i)) state[i] = -1;
+    else if (x(i) >= hi(i)) state[i] = 1;
+  }
+  const Real floor = 1e-10 * W.diagonal().maxCoeff();  // coincident contacts make W singular
+  std::vector<int> freeRows;
   int it = 0;
   for (; it < maxIterations; ++it) {
-    const VecX g = W * x + c;
-    for (int i = 0; i < n; ++i) {
-      const Real trial = x(i) - g(i) / W(i, i);
-      state[i] = trial <= lo(i) ? -1 : trial >= hi(i) ? 1 : 0;
-    }
-    if (state == previous) break;
-    previous = state;
     freeRows.clear();
-    fixedRows.clear();
-    for (int i = 0; i < n; ++i) {
-      if (state[i] == 0) {
-        freeRows.push_back(i);
-      } else {
-        x(i) = state[i] < 0 ? lo(i) : hi(i);
-        fixedRows.push_back(i);
+    for (int i = 0; i < n; ++i)
+      if (state[i] == 0) freeRows.push_back(i);
+    const int f = static_cast<int>(freeRows.size());
+    VecX target = x;
+    if (f > 0) {
+      MatX Wff(f, f);
+      VecX rhs(f);
+      for (int a = 0; a < f; ++a) {
+        rhs(a) = -c(freeRows[a]);
+        for (int j = 0; j < n; ++j)
+          if (state[j] != 0) rhs(a) -= W(freeRows[a], j) * x(j);
+        for (int b = 0; b < f; ++b) Wff(a, b) = W(freeRows[a], freeRows[b]);
+      }
+      Wff.diagonal().array() += floor;
+      const VecX xf = Wff.ldlt().solve(rhs);
+      for (int a = 0; a < f; ++a) target(freeRows[a]) = xf(a);
+    }
+    // Walk towards the free optimum until a bound blocks.
+    Real alpha = 1;
+    int blocking = -1;
+    for (int i : freeRows) {
+      const Real d = target(i) - x(i);
+      if (target(i) < lo(i) && d < 0) {
+        const Real a = (lo(i) - x(i)) / d;
+        if (a < alpha) alpha = a, blocking = i;
+      } else if (target(i) > hi(i) && d > 0) {
+        const Real a = (hi(i) - x(i)) / d;
+        if (a < alpha) alpha = a, blocking = i;
       }
     }
-    const int f = static_cast<int>(freeRows.size());
-    if (f == 0) continue;
-    MatX Wff(f, f);
-    VecX rhs(f);
-    for (int a = 0; a < f; ++a) {
-      rhs(a) = -c(freeRows[a]);
-      for (int j : fixedRows) rhs(a) -= W(freeRows[a], j) * x(j);
-      for (int b = 0; b < f; ++b) Wff(a, b) = W(freeRows[a], freeRows[b]);
+    for (int i : freeRows) x(i) += alpha * (target(i) - x(i));
+    if (blocking >= 0) {
+      x(blocking) = target(blocking) < lo(blocking) ? lo(blocking) : hi(blocking);
+      state[blocking] = target(blocking) < lo(blocking) ? -1 : 1;
+      continue;
     }
-    // Coincident contacts make W singular: a relative floor keeps the solve defined.
-    Wff.diagonal().array() += 1e-12 * Wff.diagonal().maxCoeff();
-    const VecX xf = Wff.ldlt().solve(rhs);
-    for (int a = 0; a < f; ++a) x(freeRows[a]) = xf(a);
+    // At the free optimum: release the held row whose multiplier has the wrong sign most.
+    const VecX g = W * x + c;
+    int release = -1;
+    Real worst = 0;
+    for (int i = 0; i < n; ++i) {
+      if (state[i] == 0 || lo(i) == hi(i)) continue;
+      const Real violation = (state[i] < 0 ? -g(i) : g(i)) / W(i, i);
+      if (violation > worst) worst = violation, release = i;
+    }
+    if (release < 0 || worst <= 1e-14 * (x.cwiseAbs().maxCoeff() + 1e-300)) break;
+    state[release] = 0;
   }
-  return it;
+  return it + 1;
 }
 
 }  // namespace

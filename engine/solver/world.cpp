@@ -213,6 +213,31 @@ StepReport World::advance(Real h, int depth) {
   StepReport report = stepOnce(def);
   report.substeps = 1;
   if (depth >= kMaxDepth) return report;
+  // The geometric stiffness of taut segments is built with the tension of the previous step. When
+  // a load comes on suddenly (the first step, a yank) that tension is far too low: redo the step
+  // once with the tension it found.
+  bool jumped = false;
+  for (std::size_t k = 0; k < saved.size() && !jumped; ++k) {
+    const Thread& now = threads_[k];
+    if (now.segmentCount() != saved[k].segmentCount()) continue;  // broke in this step
+    for (int i = 0; i < now.segmentCount(); ++i) {
+      const Real before = saved[k].segments()[i].tension, after = now.segments()[i].tension;
+      if (after > 2 * std::max<Real>(before, 0) + 1e-3 * now.material().ruptureForce) jumped = true;
+    }
+  }
+  if (jumped) {
+    std::vector<Thread> retry = saved;
+    for (std::size_t k = 0; k < saved.size(); ++k)
+      if (threads_[k].segmentCount() == retry[k].segmentCount())
+        for (int i = 0; i < retry[k].segmentCount(); ++i)
+          retry[k].segments()[i].tension = threads_[k].segments()[i].tension;
+    threads_ = retry;
+    warmStart_ = savedWarm;
+    time_ = savedTime;
+    breakEvents_.resize(savedEvents);
+    report = stepOnce(def);
+    report.substeps = 1;
+  }
   bool violent = report.nanCount > 0 || report.solverFailed;
   for (const Thread& t : threads_) {
     const auto& nodes = t.nodes();

@@ -52,7 +52,8 @@ std::string validateThreadDef(const ThreadDef& d) {
     if (badNode(c.node)) return "clamp node " + std::to_string(c.node) + " is not on the thread";
   for (const PointLoad& l : d.loads) {
     if (badNode(l.node)) return "load node " + std::to_string(l.node) + " is not on the thread";
-    if (!finite(l.force) || !finite(l.torque) || l.rampTime < 0) return "load values must be finite, ramp >= 0";
+    if (!finite(l.force) || !finite(l.torque) || !(l.rampTime >= 0) || !(l.rampStart >= 0))
+      return "load values must be finite, ramp and ramp start >= 0";
   }
   for (const PointMass& p : d.pointMasses) {
     if (badNode(p.node)) return "point mass node " + std::to_string(p.node) + " is not on the thread";

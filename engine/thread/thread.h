@@ -29,8 +29,12 @@ struct PointLoad {
   Vec3 force = Vec3::Zero();   ///< [N]
   Vec3 torque = Vec3::Zero();  ///< [N m]
   Real rampTime = 0;           ///< the load rises linearly from zero over this time [s]
-  // min(1, t / rampTime): the fraction of the load applied at time t.
-  Real scale(Real t) const { return rampTime > 0 && t < rampTime ? t / rampTime : 1; }
+  Real rampStart = 0;          ///< ... starting at this time; zero before it [s]
+  // The fraction of the load applied at time t.
+  Real scale(Real t) const {
+    if (t < rampStart) return 0;
+    return rampTime > 0 && t - rampStart < rampTime ? (t - rampStart) / rampTime : 1;
+  }
 };
 
 struct PointMass {
