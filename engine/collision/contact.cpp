@@ -55,6 +55,19 @@ bool duplicateAtJoint(const Thread& t, int segment, Real u) {
   return u >= 1 && segment + 1 < t.segmentCount();
 }
 
+// Largest distance of a curve's inner control points from its chord: the curve stays within it.
+Real deviation(const CubicBezier& c) {
+  const Vec3 d = c.p[3] - c.p[0];
+  const Real l2 = d.squaredNorm();
+  Real worst = 0;
+  for (int k = 1; k <= 2; ++k) {
+    const Vec3 r = c.p[k] - c.p[0];
+    const Real t = l2 > 0 ? std::clamp<Real>(r.dot(d) / l2, 0, 1) : 0;
+    worst = std::max(worst, (r - t * d).norm());
+  }
+  return worst;
+}
+
 // Two points of one thread can only touch if the thread between them can bend round: they must
 // be at least pi r apart along it (a fold of radius r). Segments closer than that in index are
 // never a pair; adjacent ones never are.
@@ -81,7 +94,7 @@ CubicBezier contactCurve(const Thread& thread, int segment, bool polyline) {
 }
 
 void ContactDetector::detect(const std::vector<Thread>& threads, const std::vector<Shape>& shapes,
-                             const ContactSettings& s, Real sweep, std::vector<Contact>& out) {
+                             const ContactSettings& s, Real h, Real sweep, std::vector<Contact>& out) {
   out.clear();
   if (!s.enabled) return;
   const int threadCount = static_cast<int>(threads.size());
@@ -91,20 +104,33 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
   for (int k = 0; k < threadCount; ++k) {
     const Thread& t = threads[k];
     const Real r = 0.5 * t.material().collisionDiameter;
-    const Real reach = r + s.tolerance + (s.margin > 0 ? s.margin : r) + sweep;
+    const Real base = r + s.tolerance + (s.margin > 0 ? s.margin : r);
     if (trees_[k].leafCount() != t.segmentCount()) trees_[k].build(t.segmentCount());
     boxes_[k].resize(t.segmentCount());
     curves[k].resize(t.segmentCount());
     for (int i = 0; i < t.segmentCount(); ++i) {
       curves[k][i] = contactCurve(t, i, s.polyline);
       boxes_[k][i] = curveBox(curves[k][i]);
-      boxes_[k][i].inflate(reach);
+      // Swept by the segment's own motion in the step (h v, doubled), capped by `sweep`.
+      const Real travel = std::min(sweep, 2 * h * std::max(t.nodes()[i].v.norm(), t.nodes()[i + 1].v.norm()));
+      boxes_[k][i].inflate(base + travel);
     }
     trees_[k].refit(boxes_[k]);
   }
 
   auto radius = [&](int thread) { return 0.5 * threads[thread].material().collisionDiameter; };
-  auto margin = [&](int thread) { return (s.margin > 0 ? s.margin : radius(thread)) + sweep; };
+  auto margin = [&](int thread) { return s.margin > 0 ? s.margin : radius(thread); };
+  // Velocity of a curve point, interpolated between its segment's nodes.
+  auto velocity = [&](int thread, int segment, Real u) {
+    const auto& n = threads[thread].nodes();
+    return Vec3((1 - u) * n[segment].v + u * n[segment + 1].v);
+  };
+  // A contact is made when the gap is within the margin, or closes within the step (twice h
+  // times the approach speed, capped by `sweep`): speculative contacts against tunnelling.
+  auto within = [&](Real gap, Real marginSum, const Vec3& relativeVelocity, const Vec3& normal) {
+    const Real approach = std::max<Real>(0, -relativeVelocity.dot(normal));
+    return gap <= marginSum + std::min(sweep, 2 * h * approach);
+  };
 
   // Thread-thread (section 3.4.1-3.4.2): edge-edge contacts at interior closest points of two
   // segment curves, and vertex-edge contacts of each segment's start node (and the thread's last
@@ -120,7 +146,7 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
           const Vec3 pa = curves[ka][i].position(u), pb = curves[kb][j].position(v);
           const Vec3 d = pa - pb;
           const Real dist = d.norm();
-          if (dist - clearance > reach) return;
+          if (dist - clearance > reach + sweep) return;
           Contact c;
           c.a = {ka, i, u};
           c.b = {kb, j, v};
@@ -133,6 +159,7 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
             c.normal = n.norm() > 1e-300 ? Vec3(n.normalized()) : curves[ka][i].tangent(u).unitOrthogonal();
           }
           c.gap = c.normal.dot(d) - clearance;
+          if (!within(c.gap, reach, velocity(ka, i, u) - velocity(kb, j, v), c.normal)) return;
           c.friction = s.threadFriction;
           out.push_back(c);
         };
@@ -142,6 +169,18 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
           return w == 0 || (w == 1 && seg + 1 == threads[thread].segmentCount());
         };
         for (const auto& [i, j] : pairs_) {
+          // Cheap lower bound first: the chords' distance less each curve's deviation from its
+          // chord (the convex hull property), against what the nodes' relative motion can close.
+          const auto& ca = curves[ka][i].p;
+          const auto& cb = curves[kb][j].p;
+          const Real lower = closestPointsBetweenSegments(ca[0], ca[3], cb[0], cb[3]).distance -
+                             deviation(curves[ka][i]) - deviation(curves[kb][j]);
+          const auto& na = threads[ka].nodes();
+          const auto& nb = threads[kb].nodes();
+          Real closing = 0;
+          for (int x = i; x <= i + 1; ++x)
+            for (int y = j; y <= j + 1; ++y) closing = std::max(closing, (na[x].v - nb[y].v).norm());
+          if (lower - clearance > reach + std::min(sweep, 2 * h * closing)) continue;
           if (s.polyline) {
             const auto& c1 = curves[ka][i].p;
             const auto& c2 = curves[kb][j].p;
@@ -217,7 +256,7 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
           if (u > 0 && u < 1) consider(1, t, u);
         }
         for (const Contact& c : best)
-          if (c.gap <= margin(k)) out.push_back(c);
+          if (c.gap < 1e300 && within(c.gap, margin(k), velocity(k, i, c.a.u), c.normal)) out.push_back(c);
       }
     }
   }

@@ -49,10 +49,10 @@ struct Contact {
 // Per-thread broad-phase state, kept between steps.
 class ContactDetector {
  public:
-  // Finds all contacts at the threads' current positions; `speed` bounds how far a point can move
-  // in a step (h times the fastest node) so that fast motion does not tunnel.
+  // Finds all contacts at the threads' current positions, including those that the nodes'
+  // velocities would close within the time step h (no tunnelling), reaching at most `sweep`.
   void detect(const std::vector<Thread>& threads, const std::vector<Shape>& shapes,
-              const ContactSettings& settings, Real sweep, std::vector<Contact>& out);
+              const ContactSettings& settings, Real h, Real sweep, std::vector<Contact>& out);
 
  private:
   std::vector<SegmentBvh> trees_;

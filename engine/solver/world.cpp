@@ -279,19 +279,17 @@ StepReport World::stepOnce(const WorldDef& def) {
   const int K = static_cast<int>(threads_.size());
   solvers_.resize(K);
   prepared_.assign(K, 0);
-  Real fastest = 0;
   for (int k = 0; k < K; ++k) {
     prepared_[k] = solvers_[k].prepare(threads_[k], def, time_, k);
     report.solverFailed |= !prepared_[k];
-    for (const ThreadNode& n : threads_[k].nodes()) fastest = std::max(fastest, n.v.norm());
   }
 
-  // Contacts at the start-of-step positions, reaching as far as any point can move in the step
-  // (up to a few segments: beyond that the step is subdivided anyway).
+  // Contacts at the start-of-step positions, with those the motion would close in the step (up to
+  // two segment lengths: beyond that the step is subdivided anyway).
   Real longest = 0;
   for (const Thread& t : threads_)
     for (int i = 0; i < t.segmentCount(); ++i) longest = std::max(longest, t.restLength(i));
-  detector_.detect(threads_, shapes_, def.contact, std::min(2 * def.timeStep * fastest, 2 * longest), contacts_);
+  detector_.detect(threads_, shapes_, def.contact, def.timeStep, 2 * longest, contacts_);
   contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
                                  [this](const Contact& c) {
                                    return !prepared_[c.a.thread] || (c.threadThread() && !prepared_[c.b.thread]);
