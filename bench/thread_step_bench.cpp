@@ -15,9 +15,10 @@ engine::ThreadDef swingingThread(int segments) {
   return def;
 }
 
-void BM_FreeThreadStep(benchmark::State& state, engine::ConstraintSolver method) {
+void BM_FreeThreadStep(benchmark::State& state, engine::ConstraintSolver method, bool contacts) {
   engine::WorldDef wd;
   wd.solver.method = method;
+  wd.contact.enabled = contacts;  // self-contact detection runs (and finds nothing) when on
   engine::World world(wd);
   world.createThread(swingingThread(static_cast<int>(state.range(0))));
   for (int i = 0; i < 50; ++i) world.step();  // leave the straight start: a moving, bent thread
@@ -27,7 +28,9 @@ void BM_FreeThreadStep(benchmark::State& state, engine::ConstraintSolver method)
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_FreeThreadStep, direct, engine::ConstraintSolver::Direct)
+BENCHMARK_CAPTURE(BM_FreeThreadStep, direct, engine::ConstraintSolver::Direct, true)
     ->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
-BENCHMARK_CAPTURE(BM_FreeThreadStep, gauss_seidel, engine::ConstraintSolver::GaussSeidel)
+BENCHMARK_CAPTURE(BM_FreeThreadStep, direct_no_contact, engine::ConstraintSolver::Direct, false)
+    ->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
+BENCHMARK_CAPTURE(BM_FreeThreadStep, gauss_seidel, engine::ConstraintSolver::GaussSeidel, true)
     ->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);

@@ -219,6 +219,8 @@ void SceneParser::parseThreadList(const std::string& key, const YAML::Node& list
           reader_.readVec3(v, what + ".torque", l.torque);
         } else if (k == "ramp") {
           reader_.readReal(v, what + ".ramp", l.rampTime, isNonNegative, "not be negative");
+        } else if (k == "ramp_start") {
+          reader_.readReal(v, what + ".ramp_start", l.rampStart, isNonNegative, "not be negative");
         }
       });
       t.def.loads.push_back(l);

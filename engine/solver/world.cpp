@@ -197,46 +197,57 @@ StepReport World::step() {
   return report;
 }
 
+World::Snapshot World::snapshot() const {
+  Snapshot s{{}, {}, warmStart_, time_, breakEvents_.size()};
+  for (const Thread& t : threads_) {
+    s.nodes.push_back(t.nodes());
+    std::vector<Real>& tension = s.tensions.emplace_back();
+    for (const ThreadSegment& seg : t.segments()) tension.push_back(seg.tension);
+  }
+  return s;
+}
+
+void World::restore(const Snapshot& s) {
+  for (std::size_t k = 0; k < s.nodes.size(); ++k) {
+    threads_[k].nodes() = s.nodes[k];
+    for (std::size_t i = 0; i < s.tensions[k].size(); ++i) threads_[k].segments()[i].tension = s.tensions[k][i];
+  }
+  warmStart_ = s.warmStart;
+  time_ = s.time;
+  breakEvents_.resize(s.events);
+}
+
 StepReport World::advance(Real h, int depth) {
   // Backward Euler linearised once is only as good as its linearisation: a step in which nodes
-  // turn or travel far (a coiled thread released, a whip) is redone as two half steps, down to
-  // an eighth of h. The criterion depends on the state alone, so replays stay deterministic.
+  // or segment chords turn far (a coiled thread released, a whip) is redone as two half steps,
+  // down to an eighth of h. The criterion depends on the state alone, so replays stay
+  // deterministic. A step in which a thread broke is kept as it is.
   constexpr int kMaxDepth = 3;
   constexpr Real kMaxTurn = 0.3;  // rotation of a node or of a segment's chord in one step [rad]
   WorldDef def = def_;
   def.timeStep = h;
-  std::vector<Thread> saved;
-  std::map<std::uint64_t, Vec3> savedWarm;
-  const Real savedTime = time_;
-  const std::size_t savedEvents = breakEvents_.size();
-  if (depth < kMaxDepth) saved = threads_, savedWarm = warmStart_;
+  if (depth >= kMaxDepth) return stepOnce(def);
+  const Snapshot before = snapshot();
   StepReport report = stepOnce(def);
-  report.substeps = 1;
-  if (depth >= kMaxDepth) return report;
+  if (report.breaks > 0) return report;
   // The geometric stiffness of taut segments is built with the tension of the previous step. When
   // a load comes on suddenly (the first step, a yank) that tension is far too low: redo the step
   // once with the tension it found.
   bool jumped = false;
-  for (std::size_t k = 0; k < saved.size() && !jumped; ++k) {
+  for (std::size_t k = 0; k < before.tensions.size(); ++k) {
     const Thread& now = threads_[k];
-    if (now.segmentCount() != saved[k].segmentCount()) continue;  // broke in this step
     for (int i = 0; i < now.segmentCount(); ++i) {
-      const Real before = saved[k].segments()[i].tension, after = now.segments()[i].tension;
-      if (after > 2 * std::max<Real>(before, 0) + 1e-3 * now.material().ruptureForce) jumped = true;
+      const Real after = now.segments()[i].tension;
+      jumped |= after > 2 * std::max<Real>(before.tensions[k][i], 0) + 1e-3 * now.material().ruptureForce;
     }
   }
   if (jumped) {
-    std::vector<Thread> retry = saved;
-    for (std::size_t k = 0; k < saved.size(); ++k)
-      if (threads_[k].segmentCount() == retry[k].segmentCount())
-        for (int i = 0; i < retry[k].segmentCount(); ++i)
-          retry[k].segments()[i].tension = threads_[k].segments()[i].tension;
-    threads_ = retry;
-    warmStart_ = savedWarm;
-    time_ = savedTime;
-    breakEvents_.resize(savedEvents);
+    Snapshot retry = before;
+    for (std::size_t k = 0; k < retry.tensions.size(); ++k)
+      for (std::size_t i = 0; i < retry.tensions[k].size(); ++i) retry.tensions[k][i] = threads_[k].segments()[i].tension;
+    restore(retry);
     report = stepOnce(def);
-    report.substeps = 1;
+    if (report.breaks > 0) return report;
   }
   bool violent = report.nanCount > 0 || report.solverFailed;
   for (const Thread& t : threads_) {
@@ -248,10 +259,7 @@ StepReport World::advance(Real h, int depth) {
     }
   }
   if (!violent) return report;
-  threads_ = std::move(saved);
-  warmStart_ = std::move(savedWarm);
-  time_ = savedTime;
-  breakEvents_.resize(savedEvents);
+  restore(before);
   const StepReport a = advance(0.5 * h, depth + 1);
   const StepReport b = advance(0.5 * h, depth + 1);
   return merge(a, b);

@@ -49,6 +49,16 @@ class World {
   std::uint64_t stateHash() const;
 
  private:
+  // The dynamic state a step changes (when no thread breaks), to redo a step.
+  struct Snapshot {
+    std::vector<std::vector<ThreadNode>> nodes;
+    std::vector<std::vector<Real>> tensions;
+    std::map<std::uint64_t, Vec3> warmStart;
+    Real time = 0;
+    std::size_t events = 0;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s);
   StepReport advance(Real h, int depth);
   StepReport stepOnce(const WorldDef& def);
   static StepReport merge(const StepReport& a, const StepReport& b);
