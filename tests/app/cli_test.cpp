@@ -1,4 +1,5 @@
 #include "app/cli.h"
+#include "tests/app/process.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -75,18 +76,8 @@ TEST(cli_parse, ErrorsAreOneLine) {
             std::string::npos);
 }
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_process::readFile;
+using testing_process::Result;
 
 int lineCount(const std::string& s) {
   int n = 0;
@@ -107,19 +98,7 @@ class cli_binary : public testing::Test {
 
   // Runs the executable with the arguments (shell words), capturing stdout and stderr.
   Result run(const std::string& args) const {
-    const fs::path errFile = dir_ / "stderr.txt";
-    const std::string command =
-        std::string("'") + SUTURESIM_BINARY + "' " + args + " 2>'" + errFile.string() + "'";
-    Result r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-    const int status = ::pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = readFile(errFile);
-    return r;
+    return testing_process::run(std::string("'") + SUTURESIM_BINARY + "' " + args, dir_);
   }
 
   fs::path dir_;
