@@ -82,9 +82,9 @@ int minimumGap(const Thread& t) {
 std::uint64_t Contact::key() const {
   // Segments and threads fit in 16 bits each in any scene this engine runs.
   const auto pack = [](std::uint64_t v, int bits) { return v & ((std::uint64_t(1) << bits) - 1); };
-  std::uint64_t k = pack(a.thread, 8) << 56 | pack(a.segment, 16) << 40;
-  if (threadThread()) return k | pack(1, 1) << 39 | pack(b.thread, 8) << 31 | pack(b.segment, 16) << 15;
-  return k | pack(shape, 12) << 27 | pack(triangle + 1, 27);
+  std::uint64_t k = pack(a.thread, 8) << 56 | pack(a.segment, 16) << 40 | pack(feature, 3) << 37;
+  if (threadThread()) return k | pack(1, 1) << 36 | pack(b.thread, 8) << 28 | pack(b.segment, 16) << 12;
+  return k | pack(shape, 12) << 24 | pack(triangle + 1, 24);
 }
 
 CubicBezier contactCurve(const Thread& thread, int segment, bool polyline) {
@@ -142,7 +142,7 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
         else trees_[ka].crossPairs(trees_[kb], pairs_);
         const Real clearance = radius(ka) + radius(kb) + s.tolerance;
         const Real reach = margin(ka) + margin(kb);
-        auto add = [&](int i, Real u, int j, Real v) {
+        auto add = [&](int i, Real u, int j, Real v, int feature) {
           const Vec3 pa = curves[ka][i].position(u), pb = curves[kb][j].position(v);
           const Vec3 d = pa - pb;
           const Real dist = d.norm();
@@ -150,6 +150,7 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
           Contact c;
           c.a = {ka, i, u};
           c.b = {kb, j, v};
+          c.feature = feature;
           c.pointA = pa;
           c.pointB = pb;
           if (dist > 1e-12) {
@@ -185,19 +186,19 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
             const auto& c1 = curves[ka][i].p;
             const auto& c2 = curves[kb][j].p;
             const SegmentPair sp = closestPointsBetweenSegments(c1[0], c1[3], c2[0], c2[3]);
-            if ((sp.s > 0 && sp.s < 1 && sp.t > 0 && sp.t < 1)) add(i, sp.s, j, sp.t);
+            if ((sp.s > 0 && sp.s < 1 && sp.t > 0 && sp.t < 1)) add(i, sp.s, j, sp.t, 0);
           } else {
             const CurvePair cp = closestPointsBetweenCurves(curves[ka][i], curves[kb][j]);
-            if (cp.u > 0 && cp.u < 1 && cp.v > 0 && cp.v < 1) add(i, cp.u, j, cp.v);
+            if (cp.u > 0 && cp.u < 1 && cp.v > 0 && cp.v < 1) add(i, cp.u, j, cp.v, 0);
           }
           for (Real w : {0.0, 1.0}) {
             if (ownsVertex(ka, i, w)) {
               const CurvePoint cp = closestPointOnCurve(curves[kb][j], curves[ka][i].position(w));
-              if (!duplicateAtJoint(threads[kb], j, cp.u)) add(i, w, j, cp.u);
+              if (!duplicateAtJoint(threads[kb], j, cp.u)) add(i, w, j, cp.u, w == 0 ? 1 : 2);
             }
             if (ownsVertex(kb, j, w)) {
               const CurvePoint cp = closestPointOnCurve(curves[ka][i], curves[kb][j].position(w));
-              if (cp.u > 0 && cp.u < 1) add(i, cp.u, j, w);  // vertex-vertex was added above
+              if (cp.u > 0 && cp.u < 1) add(i, cp.u, j, w, w == 0 ? 3 : 4);  // vertex-vertex was added above
             }
           }
         }
@@ -243,6 +244,7 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
           c.a = {k, i, u};
           c.shape = sh;
           c.triangle = triangle;
+          c.feature = slot == 0 ? 1 : slot == 1 ? 0 : 2;
           c.pointA = p;
           c.pointB = sp.point;
           c.normal = sp.normal;

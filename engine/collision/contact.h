@@ -34,6 +34,7 @@ struct Contact {
   CurveLocation b;            ///< the other thread point (thread-thread contacts)
   int shape = -1;             ///< or the shape (thread-shape contacts)
   int triangle = -1;          ///< mesh triangle
+  int feature = 0;            ///< 0 interior (edge-edge); 1, 2: a's start, end node; 3, 4: b's
   Vec3 pointA = Vec3::Zero();  ///< centreline point on a [m]
   Vec3 pointB = Vec3::Zero();  ///< centreline point on b, or the surface point [m]
   Vec3 normal = Vec3::UnitZ();  ///< from b towards a

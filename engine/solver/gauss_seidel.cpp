@@ -163,7 +163,8 @@ ConstraintSolution solveActiveSet(const ConstraintProblem& p, int maxIterations,
     const VecX before = lambda;
     lambda = lambda.cwiseMax(lo).cwiseMin(hi);
     out.iterations += solveBoxQp(W, c, lo, hi, lambda, maxIterations);
-    if ((lambda - before).cwiseAbs().maxCoeff() <= 1e-9 * (lambda.cwiseAbs().maxCoeff() + 1e-300)) break;
+    // Friction bounds settled: what is left is for the Gauss-Seidel polish below.
+    if ((lambda - before).cwiseAbs().maxCoeff() <= 1e-6 * (lambda.cwiseAbs().maxCoeff() + 1e-300)) break;
   }
   // The disk instead of the pyramid, and the last round-off, by Gauss-Seidel from there.
   const ConstraintSolution polish = solveProjectedGaussSeidel(p, 10, tolerance, lambda);

@@ -105,5 +105,50 @@ TEST(Capstan, SticksBelowAndSlidesAboveTheRatio) {
   }
 }
 
+// The paper's Figure 8: a thread wound twice round a fixed 5 mm cylinder (friction 0.2) and pulled
+// at both ends along its tangents with 2 N. It holds on the cylinder: no NaN, elongation under
+// 1e-3, no passing through (overlap under 10% of the cylinder radius; it stays under 0.1 mm, the
+// sagitta of a 1.7 mm segment's chord on the curve), and the motion dies out.
+TEST(CylinderWrap, WoundThreadHoldsUnderTension) {
+  WorldDef w;
+  w.gravity.setZero();
+  w.solver.dampingMass = 2.0;
+  World world(w);
+  Shape cylinder;
+  cylinder.type = ShapeType::Cylinder;
+  cylinder.radius = kRadius;
+  cylinder.halfLength = 0.02;
+  cylinder.friction = 0.2;
+  world.addShape(cylinder);
+  const Material m = test::vicryl30();
+  const Real rp = kRadius + 0.5 * m.collisionDiameter, pitch = 3 * m.collisionDiameter;
+  ThreadDef d;
+  d.material = m;
+  d.segments = 30;
+  d.length = 2 * std::hypot(2 * kPi * rp, pitch);
+  d.centerline = helixCenterline(rp * Vec3::UnitZ().unitOrthogonal(), Vec3::UnitZ(), rp, pitch, d.length);
+  const Thread probe(d);
+  const auto& n = probe.nodes();
+  d.loads.push_back({0, 2.0 * (n[0].x - n[1].x).normalized(), Vec3::Zero(), 0, 0});
+  d.loads.push_back({-1, 2.0 * (n[30].x - n[29].x).normalized(), Vec3::Zero(), 0, 0});
+  world.createThread(d);
+  Real overlap = 0, elongation = 0, kineticMid = 0;
+  for (int s = 0; s < 300; ++s) {
+    const StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0);
+    overlap = std::max(overlap, r.maxShapePenetration);
+    elongation = std::max(elongation, r.maxElongation);
+    if (s == 150) kineticMid = world.energy().kinetic;
+  }
+  std::printf("cylinder wrap: max overlap %.2e m, max elongation %.2e, kinetic energy %.2e -> %.2e J\n",
+              overlap, elongation, kineticMid, world.energy().kinetic);
+  EXPECT_LT(elongation, 1e-3);
+  EXPECT_LT(overlap, 0.1 * kRadius);
+  EXPECT_LT(overlap, 1e-4);
+  EXPECT_LT(world.energy().kinetic, 1e-9);
+  for (const ThreadNode& node : world.threads()[0].nodes())
+    EXPECT_GT(std::hypot(node.x.x(), node.x.y()), kRadius) << "a node inside the cylinder";
+}
+
 }  // namespace
 }  // namespace engine
