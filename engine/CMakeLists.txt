@@ -8,7 +8,7 @@ add_library(suturesim_engine
   thread/initial_shape.cpp
   solver/thread_solver.cpp
   solver/world.cpp
-  solver/gauss_seidel.cpp
+  solver/constraint_problem.cpp
   collision/closest_point.cpp
   collision/contact.cpp
   collision/segment_bvh.cpp

@@ -32,7 +32,6 @@ struct LengthRow {
 
 struct ThreadStepResult {
   Real residual = 0;  ///< max |H v - C' mu - r| of the length constraints [m/s]
-  bool solverFailed = false;
 };
 
 class ThreadSolver {

@@ -8,7 +8,7 @@
 
 #include "engine/collision/contact.h"
 #include "engine/collision/shape.h"
-#include "engine/solver/gauss_seidel.h"
+#include "engine/solver/constraint_problem.h"
 #include "engine/solver/settings.h"
 #include "engine/solver/step_report.h"
 #include "engine/solver/thread_solver.h"

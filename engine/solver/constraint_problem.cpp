@@ -1,4 +1,4 @@
-#include "engine/solver/gauss_seidel.h"
+#include "engine/solver/constraint_problem.h"
 
 #include <algorithm>
 #include <cmath>

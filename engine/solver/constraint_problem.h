@@ -1,8 +1,8 @@
 #pragma once
-// Projected Gauss-Seidel on a dense Delassus operator (Jourdes 2022, eq. 3 and 19-22): bilateral
-// rows (W + reg) lambda = target - base; unilateral normal rows with 0 <= lambda_n and
-// J v >= target; each followed by two tangent rows whose impulse stays in the Coulomb disk
-// |lambda_t| <= mu lambda_n.
+// The constraint problem on a dense Delassus operator (Jourdes 2022, eq. 3 and 19-22), and its two
+// solvers: bilateral rows (W + reg) lambda = target - base; unilateral normal rows with
+// 0 <= lambda_n and J v >= target, each followed by two tangent rows whose impulse stays in the
+// Coulomb disk |lambda_t| <= mu lambda_n.
 
 #include <vector>
 
