@@ -10,6 +10,7 @@
 
 #include "engine/collision/triangle_mesh.h"
 #include "engine/scene/scene.h"
+#include "tests/engine/scene/bad_scene.h"
 #include "engine/thread/initial_shape.h"
 
 // Tests run in the project root (suturesim_test), so paths are relative to it.
@@ -18,14 +19,11 @@ namespace engine {
 namespace {
 
 const std::string kGood = "tests/engine/scene/good/";
-const std::string kBad = "tests/engine/scene/bad/";
+const std::string kBad = test::kBadScenes;
 const std::string kObstacles = kGood + "obstacles.yaml";
 
-std::string allErrors(const SceneLoad& load) {
-  std::string s;
-  for (const ConfigError& e : load.errors) s += e.str() + "\n";
-  return s;
-}
+using test::allErrors;
+using test::BadScene;
 
 Scene loadOk(const std::string& path, const std::vector<std::string>& overrides = {}) {
   const SceneLoad load = loadScene(path, overrides);
@@ -261,28 +259,9 @@ INSTANTIATE_TEST_SUITE_P(
                         3,
                         "thread.shape cannot be given together with thread.start and thread.direction"}));
 
-struct BadScene {
-  std::string file;
-  int line;
-  int column;
-  std::string fragment;  ///< part of the message
-};
-
-void PrintTo(const BadScene& b, std::ostream* os) { *os << b.file; }
-
 class scene_bad_shapes : public testing::TestWithParam<BadScene> {};
 
-TEST_P(scene_bad_shapes, IsReportedAtTheOffendingNode) {
-  const BadScene& bad = GetParam();
-  const SceneLoad load = loadScene(bad.file);
-  EXPECT_FALSE(load.scene);
-  ASSERT_EQ(load.errors.size(), 1u) << allErrors(load);
-  const ConfigError& e = load.errors[0];
-  EXPECT_EQ(e.file, bad.file);
-  EXPECT_EQ(e.line, bad.line) << e.str();
-  EXPECT_EQ(e.column, bad.column) << e.str();
-  EXPECT_NE(e.message.find(bad.fragment), std::string::npos) << e.str();
-}
+TEST_P(scene_bad_shapes, IsReportedAtTheOffendingNode) { test::expectReportedAt(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(
     Files, scene_bad_shapes,

@@ -1,4 +1,5 @@
 #include "engine/scene/scene.h"
+#include "tests/engine/scene/bad_scene.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -12,13 +13,10 @@
 namespace engine {
 namespace {
 
-const std::string kBad = "tests/engine/scene/bad/";
+const std::string kBad = test::kBadScenes;
 
-std::string allErrors(const SceneLoad& load) {
-  std::string s;
-  for (const ConfigError& e : load.errors) s += e.str() + "\n";
-  return s;
-}
+using test::allErrors;
+using test::BadScene;
 
 Scene loadOk(const std::string& path, const std::vector<std::string>& overrides = {}) {
   const SceneLoad load = loadScene(path, overrides);
@@ -189,26 +187,9 @@ TEST(scene_overrides, NodeOffTheThreadInAnOverrideIsReportedAtTheKey) {
   EXPECT_NE(load.errors[0].message.find("99"), std::string::npos);
 }
 
-struct BadScene {
-  std::string file;
-  int line;
-  int column;
-  std::string fragment;  ///< part of the message
-};
-
 class scene_bad_input : public testing::TestWithParam<BadScene> {};
 
-TEST_P(scene_bad_input, IsReportedAtTheOffendingNode) {
-  const BadScene& bad = GetParam();
-  const SceneLoad load = loadScene(bad.file);
-  EXPECT_FALSE(load.scene);
-  ASSERT_EQ(load.errors.size(), 1u) << allErrors(load);
-  const ConfigError& e = load.errors[0];
-  EXPECT_EQ(e.file, bad.file);
-  EXPECT_EQ(e.line, bad.line) << e.str();
-  EXPECT_EQ(e.column, bad.column) << e.str();
-  EXPECT_NE(e.message.find(bad.fragment), std::string::npos) << e.str();
-}
+TEST_P(scene_bad_input, IsReportedAtTheOffendingNode) { test::expectReportedAt(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(
     Files, scene_bad_input,
