@@ -10,7 +10,7 @@
 
 #include "engine/collision/triangle_mesh.h"
 #include "engine/scene/scene.h"
-#include "tests/engine/scene/bad_scene.h"
+#include "tests/engine/scene/scene_test_support.h"
 #include "engine/thread/initial_shape.h"
 
 // Tests run in the project root (suturesim_test), so paths are relative to it.
@@ -25,12 +25,7 @@ const std::string kObstacles = kGood + "obstacles.yaml";
 using test::allErrors;
 using test::BadScene;
 
-Scene loadOk(const std::string& path, const std::vector<std::string>& overrides = {}) {
-  const SceneLoad load = loadScene(path, overrides);
-  EXPECT_TRUE(load.errors.empty()) << allErrors(load);
-  EXPECT_TRUE(load.scene.has_value());
-  return load.scene.value_or(Scene{});
-}
+using test::loadOk;
 
 void expectNear(const Vec3& actual, const Vec3& expected, Real tolerance = 1e-12) {
   EXPECT_LT((actual - expected).norm(), tolerance) << actual.transpose() << " vs " << expected.transpose();
@@ -229,14 +224,11 @@ class scene_override_problem : public testing::TestWithParam<OverrideProblem> {}
 TEST_P(scene_override_problem, IsReportedWhereItWasSet) {
   const OverrideProblem& p = GetParam();
   const SceneLoad load = loadScene(p.file, p.overrides);
-  EXPECT_FALSE(load.scene);
-  ASSERT_EQ(load.errors.size(), 1u) << allErrors(load);
-  const ConfigError& e = load.errors[0];
-  EXPECT_EQ(e.file, p.file);
-  EXPECT_EQ(e.line, p.line) << e.str();
-  EXPECT_EQ(e.column, p.column) << e.str();
-  EXPECT_NE(e.message.find(p.fragment), std::string::npos) << e.str();
-  EXPECT_NE(e.message.find("(set by --set " + p.overrides.back() + ")"), std::string::npos) << e.str();
+  test::expectSingleError(load, p.file, p.line, p.column, p.fragment);
+  if (!load.errors.empty()) {
+    EXPECT_NE(load.errors[0].message.find("(set by --set " + p.overrides.back() + ")"), std::string::npos)
+        << load.errors[0].str();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,5 +1,5 @@
 #include "engine/scene/scene.h"
-#include "tests/engine/scene/bad_scene.h"
+#include "tests/engine/scene/scene_test_support.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -18,12 +18,7 @@ const std::string kBad = test::kBadScenes;
 using test::allErrors;
 using test::BadScene;
 
-Scene loadOk(const std::string& path, const std::vector<std::string>& overrides = {}) {
-  const SceneLoad load = loadScene(path, overrides);
-  EXPECT_TRUE(load.errors.empty()) << allErrors(load);
-  EXPECT_TRUE(load.scene.has_value());
-  return load.scene.value_or(Scene{});
-}
+using test::loadOk;
 
 TEST(scene_loader, EveryShippedSceneLoadsWithoutErrors) {
   std::vector<std::string> names;
