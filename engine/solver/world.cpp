@@ -226,10 +226,9 @@ StepReport World::advance(Real h, int depth) {
   constexpr Real kMaxTurn = 0.3;  // rotation of a node or of a segment's chord in one step [rad]
   WorldDef def = def_;
   def.timeStep = h;
-  if (depth >= kMaxDepth) return stepOnce(def);
   const Snapshot before = snapshot();
-  StepReport report = stepOnce(def);
-  if (report.breaks > 0) return report;
+  StepReport report = stepOnce(def, before);
+  if (depth >= kMaxDepth || report.breaks > 0) return report;
   // The geometric stiffness of taut segments is built with the tension of the previous step. When
   // a load comes on suddenly (the first step, a yank) that tension is far too low: redo the step
   // once with the tension it found.
@@ -246,7 +245,7 @@ StepReport World::advance(Real h, int depth) {
     for (std::size_t k = 0; k < retry.tensions.size(); ++k)
       for (std::size_t i = 0; i < retry.tensions[k].size(); ++i) retry.tensions[k][i] = threads_[k].segments()[i].tension;
     restore(retry);
-    report = stepOnce(def);
+    report = stepOnce(def, before);
     if (report.breaks > 0) return report;
   }
   bool violent = report.nanCount > 0 || report.solverFailed;
@@ -282,7 +281,7 @@ StepReport World::merge(const StepReport& a, const StepReport& b) {
   return r;
 }
 
-StepReport World::stepOnce(const WorldDef& def) {
+StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   StepReport report;
   const int K = static_cast<int>(threads_.size());
   solvers_.resize(K);
@@ -304,7 +303,7 @@ StepReport World::stepOnce(const WorldDef& def) {
                                  }),
                   contacts_.end());
   for (const Contact& c : contacts_) {
-    const Real penetration = std::max<Real>(0, -(c.gap + def_.contact.tolerance));
+    const Real penetration = std::max<Real>(0, -(c.gap + def.contact.tolerance));
     if (c.threadThread()) report.maxThreadPenetration = std::max(report.maxThreadPenetration, penetration);
     else report.maxShapePenetration = std::max(report.maxShapePenetration, penetration);
   }
@@ -321,12 +320,11 @@ StepReport World::stepOnce(const WorldDef& def) {
   for (int k = 0; k < K; ++k) {
     if (!prepared_[k]) continue;
     Thread& thread = threads_[k];
-    const std::vector<ThreadNode> before = thread.nodes();
     const ThreadStepResult r = solvers_[k].finish(thread, def, dv_[k], dmu_[k], lengthImpulse_[k]);
     if (!stateFinite(thread)) {
       // Keep the last good state; the caller decides what to do about it.
-      thread.nodes() = before;
-      for (ThreadSegment& s : thread.segments()) s.tension = s.work = 0;
+      thread.nodes() = before.nodes[k];
+      for (ThreadSegment& seg : thread.segments()) seg.tension = seg.work = 0;
       ++report.nanCount;
       report.diverged = true;
       continue;
@@ -345,7 +343,6 @@ StepReport World::stepOnce(const WorldDef& def) {
       report.maxTension = std::max(report.maxTension, thread.segments()[i].tension);
     }
   }
-  report.time = time_;
   return report;
 }
 

@@ -60,7 +60,9 @@ class World {
   Snapshot snapshot() const;
   void restore(const Snapshot& s);
   StepReport advance(Real h, int depth);
-  StepReport stepOnce(const WorldDef& def);
+  // One step of length def.timeStep; a thread whose step is not finite gets its nodes back from
+  // `before`.
+  StepReport stepOnce(const WorldDef& def, const Snapshot& before);
   static StepReport merge(const StepReport& a, const StepReport& b);
   void buildRows(Real h);
   std::pair<Vec3, Vec3> contactTangents(const Contact& c) const;
