@@ -53,17 +53,25 @@ Real CubicBezier::length() const {
 }
 
 std::array<Vec3, 4> CubicBezier::lengthGradient() const {
-  std::array<Vec3, 4> g{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  std::array<Vec3, 4> g;
+  lengthWithGradient(g);
+  return g;
+}
+
+Real CubicBezier::lengthWithGradient(std::array<Vec3, 4>& g) const {
+  g = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  Real length = 0;
   for (int k = 0; k < 4; ++k) {
     const Real u = GaussLegendre4::kNodes[k];
     const Vec3 t = tangent(u);
     const Real n = t.norm();
+    length += GaussLegendre4::kWeights[k] * n;
     if (n <= 0) continue;  // degenerate curve point: the length is not differentiable there
     const Vec3 unit = t / n;
     const auto d = bernsteinDerivative(u);
     for (int i = 0; i < 4; ++i) g[i] += GaussLegendre4::kWeights[k] * d[i] * unit;
   }
-  return g;
+  return length;
 }
 
 }  // namespace engine

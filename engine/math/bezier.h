@@ -17,6 +17,8 @@ struct CubicBezier {
   Real length() const;
   // d length / d p_i, one row per control point, by the same quadrature (eq. 13, H2).
   std::array<Vec3, 4> lengthGradient() const;
+  // Both at once (one pass over the Gauss points).
+  Real lengthWithGradient(std::array<Vec3, 4>& gradient) const;
 };
 
 // Bernstein weights (1-u)^3, 3u(1-u)^2, 3u^2(1-u), u^3 and their first derivatives.

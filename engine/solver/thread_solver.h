@@ -62,7 +62,6 @@ class ThreadSolver {
 
   void assemble(const Thread& thread, const WorldDef& world, Real t);
   void projectLengths(Thread& thread);
-  bool useKkt() const { return useKkt_; }
 
   bool useKkt_ = true;
   int threadIndex_ = 0;

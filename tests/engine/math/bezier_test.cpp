@@ -71,6 +71,8 @@ TEST(Bezier, LengthGradientMatchesFiniteDifferences) {
   for (int trial = 0; trial < 50; ++trial) {
     CubicBezier c = randomCurve(rng);
     const auto g = c.lengthGradient();
+    std::array<Vec3, 4> again;
+    EXPECT_NEAR(c.lengthWithGradient(again), c.length(), 1e-15);
     for (int i = 0; i < 4; ++i) {
       for (int d = 0; d < 3; ++d) {
         CubicBezier plus = c, minus = c;
