@@ -100,7 +100,8 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
   const int threadCount = static_cast<int>(threads.size());
   trees_.resize(threadCount);
   boxes_.resize(threadCount);
-  std::vector<std::vector<CubicBezier>> curves(threadCount);
+  curves_.resize(threadCount);
+  auto& curves = curves_;
   for (int k = 0; k < threadCount; ++k) {
     const Thread& t = threads[k];
     const Real r = 0.5 * t.material().collisionDiameter;
@@ -221,7 +222,8 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
       const Real clearance = radius(k) + s.tolerance;
       for (int i : hits_) {
         const CubicBezier& curve = curves[k][i];
-        std::vector<int> triangles{-1};
+        std::vector<int>& triangles = triangles_;
+        triangles.assign(1, -1);
         if (shape.type == ShapeType::Mesh) {
           Aabb local;  // the segment box in the mesh's coordinates
           const Aabb& b = boxes_[k][i];

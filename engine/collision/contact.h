@@ -60,6 +60,8 @@ class ContactDetector {
   std::vector<std::vector<Aabb>> boxes_;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<int> hits_;
+  std::vector<std::vector<CubicBezier>> curves_;  // contact curve of each segment
+  std::vector<int> triangles_;
 };
 
 // The segment's curve used for contacts: the Bezier of eq. 7, or the straight chord.
