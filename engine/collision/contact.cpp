@@ -93,8 +93,9 @@ CubicBezier contactCurve(const Thread& thread, int segment, bool polyline) {
   return segmentCurve(nodes[segment].frame(), nodes[segment + 1].frame(), thread.restLength(segment));
 }
 
-void ContactDetector::detect(const std::vector<Thread>& threads, const std::vector<Shape>& shapes,
-                             const ContactSettings& s, Real h, Real sweep, std::vector<Contact>& out) {
+void ContactDetector::detect(const std::vector<Thread>& threads, const std::vector<std::vector<Vec3>>& motion,
+                             const std::vector<Shape>& shapes, const ContactSettings& s, Real h, Real sweep,
+                             std::vector<Contact>& out) {
   out.clear();
   if (!s.enabled) return;
   const int threadCount = static_cast<int>(threads.size());
@@ -113,7 +114,7 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
       curves[k][i] = contactCurve(t, i, s.polyline);
       boxes_[k][i] = curveBox(curves[k][i]);
       // Swept by the segment's own motion in the step (h v, doubled), capped by `sweep`.
-      const Real travel = std::min(sweep, 2 * h * std::max(t.nodes()[i].v.norm(), t.nodes()[i + 1].v.norm()));
+      const Real travel = std::min(sweep, 2 * h * std::max(motion[k][i].norm(), motion[k][i + 1].norm()));
       boxes_[k][i].inflate(base + travel);
     }
     trees_[k].refit(boxes_[k]);
@@ -123,8 +124,8 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
   auto margin = [&](int thread) { return s.margin > 0 ? s.margin : radius(thread); };
   // Velocity of a curve point, interpolated between its segment's nodes.
   auto velocity = [&](int thread, int segment, Real u) {
-    const auto& n = threads[thread].nodes();
-    return Vec3((1 - u) * n[segment].v + u * n[segment + 1].v);
+    const auto& v = motion[thread];
+    return Vec3((1 - u) * v[segment] + u * v[segment + 1]);
   };
   // A contact is made when the gap is within the margin, or closes within the step (twice h
   // times the approach speed, capped by `sweep`): speculative contacts against tunnelling.
@@ -177,11 +178,11 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
           const auto& cb = curves[kb][j].p;
           const Real lower = closestPointsBetweenSegments(ca[0], ca[3], cb[0], cb[3]).distance -
                              deviation(curves[ka][i]) - deviation(curves[kb][j]);
-          const auto& na = threads[ka].nodes();
-          const auto& nb = threads[kb].nodes();
+          const auto& va = motion[ka];
+          const auto& vb = motion[kb];
           Real closing = 0;
           for (int x = i; x <= i + 1; ++x)
-            for (int y = j; y <= j + 1; ++y) closing = std::max(closing, (na[x].v - nb[y].v).norm());
+            for (int y = j; y <= j + 1; ++y) closing = std::max(closing, (va[x] - vb[y]).norm());
           if (lower - clearance > reach + std::min(sweep, 2 * h * closing)) continue;
           if (s.polyline) {
             const auto& c1 = curves[ka][i].p;

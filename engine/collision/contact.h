@@ -50,10 +50,12 @@ struct Contact {
 // Per-thread broad-phase state, kept between steps.
 class ContactDetector {
  public:
-  // Finds all contacts at the threads' current positions, including those that the nodes'
-  // velocities would close within the time step h (no tunnelling), reaching at most `sweep`.
-  void detect(const std::vector<Thread>& threads, const std::vector<Shape>& shapes,
-              const ContactSettings& settings, Real h, Real sweep, std::vector<Contact>& out);
+  // Finds all contacts at the threads' current positions, including those that the node
+  // velocities `motion` (per thread and node: the step's predicted, contact-free motion) would
+  // close within the time step h (no tunnelling), reaching at most `sweep`.
+  void detect(const std::vector<Thread>& threads, const std::vector<std::vector<Vec3>>& motion,
+              const std::vector<Shape>& shapes, const ContactSettings& settings, Real h, Real sweep,
+              std::vector<Contact>& out);
 
  private:
   std::vector<SegmentBvh> trees_;

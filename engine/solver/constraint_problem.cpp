@@ -166,10 +166,14 @@ ConstraintSolution solveActiveSet(const ConstraintProblem& p, int maxIterations,
     // Friction bounds settled: what is left is for the Gauss-Seidel polish below.
     if ((lambda - before).cwiseAbs().maxCoeff() <= 1e-6 * (lambda.cwiseAbs().maxCoeff() + 1e-300)) break;
   }
-  // The disk instead of the pyramid, and the last round-off, by Gauss-Seidel from there.
+  // The disk instead of the pyramid, and the last round-off, by Gauss-Seidel from there; kept
+  // only where it helps: on a badly conditioned W a few sweeps can undo the exact normal solve.
+  const VecX exact = lambda;
+  const Real exactResidual = residualOf(p, lambda);
   const ConstraintSolution polish = solveProjectedGaussSeidel(p, 10, tolerance, lambda);
   out.iterations += polish.iterations;
   out.residual = polish.residual;
+  if (polish.residual > exactResidual) lambda = exact, out.residual = exactResidual;
   return out;
 }
 

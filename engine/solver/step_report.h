@@ -18,8 +18,9 @@ struct StepReport {
   int breaks = 0;           ///< threads that broke in this step (see World::breakEvents)
   int substeps = 1;         ///< violent steps are subdivided (World::step)
   int contacts = 0;         ///< contacts found at the start of the step
-  Real maxThreadPenetration = 0;  ///< deepest overlap of two thread surfaces [m]
-  Real maxShapePenetration = 0;   ///< deepest overlap of a thread with a shape [m]
+  Real maxThreadPenetration = 0;  ///< deepest overlap of two thread surfaces, start or end [m]
+  Real maxShapePenetration = 0;   ///< deepest overlap of a thread with a shape, start or end [m]
+  bool contactOverrun = false;    ///< a contact ended deeper than allowed (the step is redone)
 };
 
 struct BreakEvent {

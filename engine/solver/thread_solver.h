@@ -42,6 +42,8 @@ class ThreadSolver {
 
   // Length rows left to the world's Gauss-Seidel (the paper's solver); empty for the direct one.
   const std::vector<LengthRow>& lengthRows() const { return lengthRows_; }
+  // The contact-free velocity v0 of a node, [v; w].
+  const Vec6& freeVelocity(int node) const { return v0_[node]; }
   // v0 . J for one row entry on this thread.
   Real baseVelocity(const RowEntry& e) const { return e.J.dot(v0_[e.node]); }
 

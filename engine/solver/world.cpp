@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/collision/closest_point.h"
 #include "engine/math/bezier.h"
 
 namespace engine {
@@ -221,14 +222,19 @@ StepReport World::advance(Real h, int depth) {
   // Backward Euler linearised once is only as good as its linearisation: a step in which nodes
   // or segment chords turn far (a coiled thread released, a whip) is redone as two half steps,
   // down to an eighth of h. The criterion depends on the state alone, so replays stay
-  // deterministic. A step in which a thread broke is kept as it is.
+  // deterministic. Threads break only at the end of a step that is kept, so that a violent
+  // step's tensions break nothing.
   constexpr int kMaxDepth = 3;
   constexpr Real kMaxTurn = 0.3;  // rotation of a node or of a segment's chord in one step [rad]
   WorldDef def = def_;
   def.timeStep = h;
   const Snapshot before = snapshot();
   StepReport report = stepOnce(def, before);
-  if (depth >= kMaxDepth || report.breaks > 0) return report;
+  auto keep = [this](StepReport& r) {
+    breakThreads(r);
+    return r;
+  };
+  if (depth >= kMaxDepth) return keep(report);
   // The geometric stiffness of taut segments is built with the tension of the previous step. When
   // a load comes on suddenly (the first step, a yank) that tension is far too low: redo the step
   // once with the tension it found.
@@ -246,18 +252,22 @@ StepReport World::advance(Real h, int depth) {
       for (std::size_t i = 0; i < retry.tensions[k].size(); ++i) retry.tensions[k][i] = threads_[k].segments()[i].tension;
     restore(retry);
     report = stepOnce(def, before);
-    if (report.breaks > 0) return report;
   }
-  bool violent = report.nanCount > 0 || report.solverFailed;
-  for (const Thread& t : threads_) {
-    const auto& nodes = t.nodes();
-    for (const ThreadNode& n : nodes) violent |= n.w.norm() * h > kMaxTurn;
-    for (int i = 0; i < t.segmentCount(); ++i) {
-      const Vec3 chord = nodes[i + 1].x - nodes[i].x;
-      violent |= (nodes[i + 1].v - nodes[i].v).cross(chord).norm() * h > kMaxTurn * chord.squaredNorm();
+  // Measured on the step's displacement, not on the velocities, so that quasi-static relaxation
+  // (velocities zeroed) is judged too; a step that ends far off the rest lengths is violent too.
+  constexpr Real kMaxElongation = 1e-2;
+  bool violent = report.nanCount > 0 || report.solverFailed || report.contactOverrun ||
+                 report.maxElongation > kMaxElongation;
+  for (std::size_t k = 0; k < before.nodes.size() && !violent; ++k) {
+    const auto& now = threads_[k].nodes();
+    const auto& was = before.nodes[k];
+    for (std::size_t i = 0; i < now.size(); ++i) violent |= now[i].q.angularDistance(was[i].q) > kMaxTurn;
+    for (std::size_t i = 0; i + 1 < now.size(); ++i) {
+      const Vec3 a = was[i + 1].x - was[i].x, b = now[i + 1].x - now[i].x;
+      violent |= a.cross(b).norm() > std::sin(kMaxTurn) * a.norm() * b.norm() || a.dot(b) < 0;
     }
   }
-  if (!violent) return report;
+  if (!violent) return keep(report);
   restore(before);
   const StepReport a = advance(0.5 * h, depth + 1);
   const StepReport b = advance(0.5 * h, depth + 1);
@@ -277,6 +287,7 @@ StepReport World::merge(const StepReport& a, const StepReport& b) {
   r.contacts = std::max(a.contacts, b.contacts);
   r.maxThreadPenetration = std::max(a.maxThreadPenetration, b.maxThreadPenetration);
   r.maxShapePenetration = std::max(a.maxShapePenetration, b.maxShapePenetration);
+  r.contactOverrun = a.contactOverrun || b.contactOverrun;
   r.substeps = a.substeps + b.substeps;
   return r;
 }
@@ -291,12 +302,19 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
     report.solverFailed |= !prepared_[k];
   }
 
-  // Contacts at the start-of-step positions, with those the motion would close in the step (up to
-  // two segment lengths: beyond that the step is subdivided anyway).
+  // Contacts at the start-of-step positions, with those the contact-free motion would close in the
+  // step (up to two segment lengths: beyond that the step is subdivided anyway). The free motion,
+  // not the start velocity, so that a thread set moving by a force in this step is caught too.
   Real longest = 0;
-  for (const Thread& t : threads_)
+  motion_.resize(K);
+  for (int k = 0; k < K; ++k) {
+    const Thread& t = threads_[k];
     for (int i = 0; i < t.segmentCount(); ++i) longest = std::max(longest, t.restLength(i));
-  detector_.detect(threads_, shapes_, def.contact, def.timeStep, 2 * longest, contacts_);
+    motion_[k].resize(t.nodeCount());
+    for (int i = 0; i < t.nodeCount(); ++i)
+      motion_[k][i] = prepared_[k] ? Vec3(solvers_[k].freeVelocity(i).head<3>()) : t.nodes()[i].v;
+  }
+  detector_.detect(threads_, motion_, shapes_, def.contact, def.timeStep, 2 * longest, contacts_);
   contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
                                  [this](const Contact& c) {
                                    return !prepared_[c.a.thread] || (c.threadThread() && !prepared_[c.b.thread]);
@@ -334,7 +352,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
       if (n.v.norm() > kDivergenceSpeed) report.diverged = true;
   }
   time_ += def.timeStep;
-  breakThreads(report);
+  checkEndGaps(def, report);
 
   for (const Thread& thread : threads_) {
     for (int i = 0; i < thread.segmentCount(); ++i) {
@@ -344,6 +362,42 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
     }
   }
   return report;
+}
+
+void World::checkEndGaps(const WorldDef& def, StepReport& report) const {
+  // The contact rows are linear in the step; a step that moves far against the radius (a strand
+  // sliding off another, a fast turn) can end deeper than they allow, or through; a strand that
+  // went through counts as deep.
+  constexpr Real kAllowed = 0.1;  // of the thread radius: the penetration limit
+  const bool polyline = def.contact.polyline;
+  for (const Contact& c : contacts_) {
+    const Thread& ta = threads_[c.a.thread];
+    const CubicBezier ca = contactCurve(ta, c.a.segment, polyline);
+    const Real ra = 0.5 * ta.material().collisionDiameter;
+    Real gap = 0, allowed = kAllowed * ra;
+    if (c.threadThread()) {
+      const Thread& tb = threads_[c.b.thread];
+      const CubicBezier cb = contactCurve(tb, c.b.segment, polyline);
+      const Real rb = 0.5 * tb.material().collisionDiameter;
+      const CurvePair cp = closestPointsBetweenCurves(ca, cb);
+      // Through when the side flipped from close by; a far speculative contact may just have
+      // swept round the other strand.
+      const Vec3 d = ca.position(cp.u) - cb.position(cp.v);
+      const bool through = c.normal.dot(d) < 0 && c.gap < ra + rb;
+      gap = (through ? -d.norm() : d.norm()) - ra - rb - def.contact.tolerance;
+      allowed = kAllowed * std::min(ra, rb);
+    } else {
+      const SurfacePoint sp = c.triangle < 0 ? shapes_[c.shape].closest(ca.position(c.a.u))
+                                             : shapes_[c.shape].closestOnTriangle(c.triangle, ca.position(c.a.u));
+      gap = sp.distance - ra - def.contact.tolerance;
+    }
+    const Real penetration = std::max<Real>(0, -gap);
+    if (c.threadThread()) report.maxThreadPenetration = std::max(report.maxThreadPenetration, penetration);
+    else report.maxShapePenetration = std::max(report.maxShapePenetration, penetration);
+    // A resting overlap (the initial sagitta of a wrap) is not this step's doing: only a new
+    // depth beyond the allowance counts.
+    report.contactOverrun |= penetration > allowed && c.gap - gap > allowed;
+  }
 }
 
 void World::breakThreads(StepReport& report) {

@@ -68,6 +68,9 @@ class World {
   std::pair<Vec3, Vec3> contactTangents(const Contact& c) const;
   void solveContacts(const WorldDef& def, StepReport& report);
   void breakThreads(StepReport& report);
+  // The contacts' gaps at the end of the step, along their normals: adds them to the report's
+  // penetrations and flags the step when one went deeper than allowed.
+  void checkEndGaps(const WorldDef& def, StepReport& report) const;
 
   WorldDef def_;
   std::vector<Thread> threads_;
@@ -77,6 +80,7 @@ class World {
   std::vector<char> prepared_;
   ContactDetector detector_;
   std::vector<Contact> contacts_;
+  std::vector<std::vector<Vec3>> motion_;  // per thread and node: the step's predicted velocity
   std::map<std::uint64_t, Vec3> warmStart_;  // contact key -> last world-frame impulse
 
   // Constraint rows for the Gauss-Seidel solve: entries, kinds and targets.
