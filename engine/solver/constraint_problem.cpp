@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/solver/updated_cholesky.h"
+
 namespace engine {
 namespace {
 
@@ -77,26 +79,24 @@ int solveBoxQp(const MatX& W, const VecX& c, const VecX& lo, const VecX& hi, Vec
     else if (x(i) >= hi(i)) state[i] = 1;
   }
   const Real floor = 1e-10 * W.diagonal().maxCoeff();  // coincident contacts make W singular
-  std::vector<int> freeRows;
+  UpdatedCholesky factor(W, floor);
+  for (int i = 0; i < n; ++i)
+    if (state[i] == 0) factor.add(i);
   int it = 0;
   for (; it < maxIterations; ++it) {
-    freeRows.clear();
-    for (int i = 0; i < n; ++i)
-      if (state[i] == 0) freeRows.push_back(i);
+    const std::vector<int>& freeRows = factor.rows();
     const int f = static_cast<int>(freeRows.size());
     VecX target = x;
     if (f > 0) {
-      MatX Wff(f, f);
+      // The held rows' pull on the free ones: W_FH x_H = W_F x - W_FF x_F.
       VecX rhs(f);
       for (int a = 0; a < f; ++a) {
         rhs(a) = -c(freeRows[a]);
         for (int j = 0; j < n; ++j)
           if (state[j] != 0) rhs(a) -= W(freeRows[a], j) * x(j);
-        for (int b = 0; b < f; ++b) Wff(a, b) = W(freeRows[a], freeRows[b]);
       }
-      Wff.diagonal().array() += floor;
-      const VecX xf = Wff.ldlt().solve(rhs);
-      for (int a = 0; a < f; ++a) target(freeRows[a]) = xf(a);
+      factor.solve(rhs);
+      for (int a = 0; a < f; ++a) target(freeRows[a]) = rhs(a);
     }
     // Walk towards the free optimum until a bound blocks.
     Real alpha = 1;
@@ -115,6 +115,7 @@ int solveBoxQp(const MatX& W, const VecX& c, const VecX& lo, const VecX& hi, Vec
     if (blocking >= 0) {
       x(blocking) = target(blocking) < lo(blocking) ? lo(blocking) : hi(blocking);
       state[blocking] = target(blocking) < lo(blocking) ? -1 : 1;
+      factor.remove(blocking);
       continue;
     }
     // At the free optimum: release the held row whose multiplier has the wrong sign most.
@@ -128,6 +129,7 @@ int solveBoxQp(const MatX& W, const VecX& c, const VecX& lo, const VecX& hi, Vec
     }
     if (release < 0 || worst <= 1e-14 * (x.cwiseAbs().maxCoeff() + 1e-300)) break;
     state[release] = 0;
+    factor.add(release);
   }
   return it + 1;
 }

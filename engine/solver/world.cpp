@@ -224,7 +224,7 @@ StepReport World::advance(Real h, int depth) {
   // down to an eighth of h. The criterion depends on the state alone, so replays stay
   // deterministic. Threads break only at the end of a step that is kept, so that a violent
   // step's tensions break nothing.
-  constexpr int kMaxDepth = 3;
+  constexpr int kMaxDepth = 5;
   constexpr Real kMaxTurn = 0.3;  // rotation of a node or of a segment's chord in one step [rad]
   WorldDef def = def_;
   def.timeStep = h;
