@@ -27,6 +27,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(exercises)
+add_subdirectory(tools)
 add_subdirectory(app)
 
 enable_testing()

@@ -44,7 +44,7 @@ add_library(suturesim_input
   input/udp_pose.cpp
   input/target_driver.cpp
 )
-target_link_libraries(suturesim_input PUBLIC suturesim_engine)
+target_link_libraries(suturesim_input PUBLIC suturesim_exercises)
 target_compile_options(suturesim_input PRIVATE ${SUTURESIM_WARNINGS})
 
 add_library(suturesim_app
@@ -58,7 +58,7 @@ add_library(suturesim_app
   window/window_session.cpp
   window/ui_panel.cpp
 )
-target_link_libraries(suturesim_app PUBLIC suturesim_scene suturesim_render suturesim_video suturesim_input
+target_link_libraries(suturesim_app PUBLIC suturesim_exercises suturesim_scene suturesim_render suturesim_video suturesim_input
   PkgConfig::IMGUI PkgConfig::GLFW3 Threads::Threads)
 target_compile_options(suturesim_app PRIVATE ${SUTURESIM_WARNINGS})
 target_compile_definitions(suturesim_app PRIVATE SUTURESIM_VERSION="${PROJECT_VERSION}")

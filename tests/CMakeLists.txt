@@ -10,4 +10,5 @@ function(suturesim_test name)
 endfunction()
 
 add_subdirectory(engine)
+add_subdirectory(exercises)
 add_subdirectory(app)

@@ -1,0 +1,9 @@
+# Exercise modules: targets and scripted trajectories, recordings, exercise configs and geometry,
+# metrics. Above the engine, below the app; no OpenGL.
+add_library(suturesim_exercises
+  instrument_target.cpp
+  trajectory.cpp
+)
+target_link_libraries(suturesim_exercises PUBLIC suturesim_engine suturesim_scene PRIVATE yaml-cpp)
+target_compile_options(suturesim_exercises PRIVATE ${SUTURESIM_WARNINGS})
+target_compile_definitions(suturesim_exercises PRIVATE SUTURESIM_VERSION="${PROJECT_VERSION}")
