@@ -3,6 +3,7 @@
 add_library(suturesim_exercises
   instrument_target.cpp
   trajectory.cpp
+  recording.cpp
 )
 target_link_libraries(suturesim_exercises PUBLIC suturesim_engine suturesim_scene PRIVATE yaml-cpp)
 target_compile_options(suturesim_exercises PRIVATE ${SUTURESIM_WARNINGS})
