@@ -4,6 +4,10 @@ add_library(suturesim_exercises
   instrument_target.cpp
   trajectory.cpp
   recording.cpp
+  asset_files.cpp
+  needle.cpp
+  frs_dome_knot/dome_geometry.cpp
+  frs_dome_knot/dome_mesh.cpp
 )
 target_link_libraries(suturesim_exercises PUBLIC suturesim_engine suturesim_scene PRIVATE yaml-cpp)
 target_compile_options(suturesim_exercises PRIVATE ${SUTURESIM_WARNINGS})
