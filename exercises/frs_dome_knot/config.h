@@ -1,0 +1,62 @@
+#pragma once
+// The FRS dome knot-tying exercise's config (assets/exercises/frs-dome-knot.yaml): thread,
+// needle, dome geometry and the eyelet pair, cue thresholds, time limit and score weights.
+//
+//   exercise: frs-dome-knot           # required: marks the file as this exercise's config
+//   time_step: 1.0e-3                 # [s], (0, 0.01]; default 1e-3
+//   time_limit: 600                   # [s], > 0; default 600
+//   geometry: ../meshes/frs-dome/geometry.yaml   # required, relative to the config file
+//   eyelets: [top-left, top-right]    # required: two different eyelets of the geometry
+//   needle: SH-1                      # required: a preset of needles.yaml
+//   thread: {material: vicryl-3-0, length: 0.15, segments: 60}   # required, all three
+//   script: frs-dome-knot.traj.yaml   # optional scripted trajectory, relative to the config
+//   cues: {tension_warning: 0.5, instrument_force_warning: 5, dome_force_warning: 2}   # optional
+//   scoring: {max_score: 600, time: 1, time_over_warning: 10, breakage: 100,          # optional
+//             collision: 5, collision_time: 10, path_length: 20}
+// Missing optional keys keep the defaults of CueThresholds and ScoringWeights.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/scene/config_error.h"
+#include "engine/thread/material.h"
+#include "exercises/frs_dome_knot/dome_geometry.h"
+#include "exercises/needle.h"
+#include "exercises/scoring.h"
+#include "exercises/trajectory.h"
+
+namespace exercises {
+
+inline constexpr const char* kFrsDomeKnotName = "frs-dome-knot";
+
+struct FrsDomeKnotConfig {
+  std::string path;                    ///< the config file
+  engine::Real timeStep = 1e-3;        ///< [s]
+  engine::Real timeLimit = 600;        ///< [s]
+  std::string geometryPath;            ///< resolved against the config's directory
+  DomeGeometry geometry;
+  std::array<std::string, 2> eyelets;  ///< names in `geometry`
+  NeedleDef needle;
+  engine::Material material;           ///< the thread's preset (its name is material.name)
+  engine::Real threadLength = 0.15;    ///< [m]
+  int segments = 60;
+  std::string scriptPath;              ///< resolved; empty when there is none
+  std::optional<Trajectory> script;
+  CueThresholds cues;
+  ScoringWeights scoring;
+};
+
+// config is set exactly when errors is empty.
+struct FrsDomeKnotLoad {
+  std::optional<FrsDomeKnotConfig> config;
+  std::vector<engine::ConfigError> errors;
+};
+
+// Reads and checks the config and every file it names (geometry, material and needle presets,
+// script); every problem is a ConfigError at its file:line:column. overrides are --set
+// key=value, applied before reading. Never throws.
+FrsDomeKnotLoad loadFrsDomeKnotConfig(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace exercises
