@@ -9,6 +9,8 @@ add_library(suturesim_exercises
   frs_dome_knot/dome_geometry.cpp
   frs_dome_knot/dome_mesh.cpp
   frs_dome_knot/config.cpp
+  exercise_config.cpp
+  metrics.cpp
 )
 target_link_libraries(suturesim_exercises PUBLIC suturesim_engine suturesim_scene PRIVATE yaml-cpp)
 target_compile_options(suturesim_exercises PRIVATE ${SUTURESIM_WARNINGS})

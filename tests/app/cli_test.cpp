@@ -148,6 +148,28 @@ TEST_F(cli_binary, ValidateGoodScene) {
   EXPECT_EQ(s.out, "assets/scenes/torsion.yaml: ok (12 segments, duration 0.25 s)\n");
 }
 
+// An exercise config is validated as one, by path or by its shipped name.
+TEST_F(cli_binary, ValidateExerciseConfig) {
+  const Result byName = run("validate frs-dome-knot");
+  EXPECT_EQ(byName.status, 0) << byName.err;
+  EXPECT_EQ(byName.out.rfind("assets/exercises/frs-dome-knot.yaml: ok (frs-dome-knot: vicryl-3-0 thread 0.15 m in 60 "
+                             "segments, SH-1 needle, eyelets top-left and top-right, time limit 600 s",
+                             0),
+            0u)
+      << byName.out;
+  const Result set = run("validate assets/exercises/frs-dome-knot.yaml --set eyelets=[front-left,front-right]");
+  EXPECT_EQ(set.status, 0) << set.err;
+  EXPECT_NE(set.out.find("eyelets front-left and front-right"), std::string::npos) << set.out;
+  const std::string bad = "tests/exercises/frs_dome_knot/bad/unknown_eyelet.yaml";
+  const Result r = run("validate " + bad);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind(bad + ":4:21: unknown eyelet 'middle'", 0), 0u) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  // Scenes are still scenes.
+  EXPECT_EQ(run("validate assets/scenes/torsion.yaml").status, 0);
+}
+
 // The first error line of `validate` and `run` on each malformed scene.
 TEST_F(cli_binary, BadScenesExitWithTwoAndFileLineColumn) {
   const std::string bad = "tests/engine/scene/bad/";

@@ -1,0 +1,68 @@
+#pragma once
+// An exercise's running metrics, fed once per step with what the step did, and the score they
+// give under a config's weights. Pure: no world, no clock; the caller extracts each step's sample.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "engine/math/types.h"
+#include "exercises/instrument_target.h"
+#include "exercises/scoring.h"
+
+namespace exercises {
+
+// What one step did.
+struct StepSample {
+  std::span<const double> tensions;                   ///< every segment's tension, all threads [N]
+  std::array<engine::Vec3, kInstrumentCount> tips{};  ///< instrument tip positions after the step [m]
+  std::array<bool, kInstrumentCount> colliding{};     ///< instrument touching the dome or an eyelet
+  int breaks = 0;                                     ///< thread ruptures in this step
+};
+
+struct Metrics {
+  std::int64_t steps = 0;
+  double time = 0;                  ///< simulated [s]
+  // Statistics of the thread's peak tension (the largest segment tension of each step) over steps.
+  double tensionMax = 0;            ///< [N]
+  double tensionMean = 0;           ///< [N]
+  double tensionStd = 0;            ///< population standard deviation [N]
+  double timeOverWarning = 0;       ///< time with the peak tension at or above the warning [s]
+  int breakages = 0;
+  std::array<double, kInstrumentCount> pathLength{};  ///< tip path per instrument [m]
+  std::array<int, kInstrumentCount> collisions{};     ///< contacts begun, per instrument
+  std::array<double, kInstrumentCount> collisionTime{};  ///< time in contact, per instrument [s]
+
+  double totalPathLength() const;
+  int totalCollisions() const;
+  double totalCollisionTime() const;
+};
+
+// The penalties of each kind [points] and the score.
+struct Score {
+  double time = 0, overWarning = 0, breakage = 0, collisions = 0, collisionTime = 0, pathLength = 0;
+  double penalties() const { return time + overWarning + breakage + collisions + collisionTime + pathLength; }
+  double total = 0;  ///< max(0, maxScore - penalties())
+};
+
+class MetricsAccumulator {
+ public:
+  // timeStep: the fixed step [s]; warningTension: the tension cue's threshold [N]
+  // (tension_warning x the material's rupture force).
+  MetricsAccumulator(double timeStep, double warningTension);
+
+  void addStep(const StepSample& sample);
+  Metrics metrics() const;
+
+ private:
+  double h_;
+  double warning_;
+  Metrics m_;
+  double meanTension_ = 0, m2Tension_ = 0;  // Welford's running mean and sum of squared deviations
+  std::array<engine::Vec3, kInstrumentCount> lastTips_{};
+  std::array<bool, kInstrumentCount> wasColliding_{};
+};
+
+Score score(const Metrics& metrics, const ScoringWeights& weights);
+
+}  // namespace exercises
