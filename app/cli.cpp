@@ -59,6 +59,8 @@ std::string usageText() {
          "                    --set thread.segments=80 or --set loads.0.force=[0,0,-15]\n"
          "  --duration S      simulated time [s], instead of the scene's duration\n"
          "  --report OUT.json write the run report (health, timings, breaks, final state)\n"
+         "  --record OUT.rec  record the session (config text, time step, instrument targets of\n"
+         "                    every step, state hash every simulated second); headless runs\n"
          "  --headless        no window, even with a display\n"
          "  --video OUT.mp4   record H.264 video (ffmpeg), one frame per 1/FPS of simulated time\n"
          "  --fps N           video frames per simulated second (default 30)\n"
@@ -128,7 +130,7 @@ CliParse parseCli(const std::vector<std::string>& args) {
     }
     static const char* const kRunOptions[] = {"--duration", "--report", "--headless", "--video", "--fps",
                                               "--size", "--screenshot", "--at", "--udp-port", "--frames",
-                                              "--measure-fps", "--cues"};
+                                              "--measure-fps", "--cues", "--record"};
     bool runOption = false;
     for (const char* name : kRunOptions) runOption |= arg == name;
     if (!(arg == "--set" || (run && runOption))) {
@@ -153,9 +155,9 @@ CliParse parseCli(const std::vector<std::string>& args) {
       if (!parseSeconds(value, d))
         return fail("--duration '" + value + "': expected a non-negative number of seconds");
       o.duration = d;
-    } else if (arg == "--report") {
-      if (value.empty()) return fail("--report: the path is empty");
-      o.report = value;
+    } else if (arg == "--report" || arg == "--record") {
+      if (value.empty()) return fail(arg + ": the path is empty");
+      (arg == "--report" ? o.report : o.record) = value;
     } else if (arg == "--video" || arg == "--screenshot" || arg == "--cues") {
       if (value.empty()) return fail(arg + ": the path is empty");
       (arg == "--video" ? o.video : arg == "--screenshot" ? o.screenshot : o.colorCues) = value;

@@ -25,6 +25,7 @@ struct CliOptions {
   std::string scene;                   ///< the scene file (run, validate)
   std::optional<double> duration;      ///< --duration: overrides the scene's [s] (run)
   std::string report;                  ///< --report: JSON report path (run)
+  std::string record;                  ///< --record OUT.rec: session recording (headless run)
   std::vector<std::string> overrides;  ///< --set key=value, in order
 
   // Window, rendering and video (run).

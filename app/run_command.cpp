@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "app/atomic_file.h"
@@ -19,6 +21,7 @@
 #include "app/window/window_session.h"
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
+#include "exercises/recording.h"
 
 namespace app {
 namespace {
@@ -36,6 +39,13 @@ std::string checkOutputPath(const std::string& option, const std::string& path) 
   if (!fs::is_directory(dir, ec))
     return option + " '" + path + "': directory '" + dir.string() + "' does not exist";
   return {};
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 bool hasDisplay() {
@@ -68,6 +78,24 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
   for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
   for (const engine::Shape& s : scene.shapes) world.addShape(s);
   RunReport report(scene, duration);
+
+  // --record: written as the run goes (see exercises/recording.h). Nothing drives the
+  // instruments in a headless scene run, so every step records the resting targets.
+  std::unique_ptr<exercises::RecordingWriter> recorder;
+  const exercises::InstrumentTargets targets{};
+  if (!options.record.empty()) {
+    exercises::RecordingHeader header;
+    header.timeStep = scene.world.timeStep;
+    header.exercise = options.scene;
+    header.configText = fileText(options.scene);
+    header.overrides = options.overrides;
+    header.initialStateHash = world.stateHash();
+    recorder = std::make_unique<exercises::RecordingWriter>(options.record, header);
+    if (!recorder->error().empty()) {
+      err << "suturesim: --record: " << recorder->error() << "\n";
+      return kExitRunFailed;
+    }
+  }
 
   const bool video = !options.video.empty(), shot = !options.screenshot.empty();
   std::unique_ptr<OffscreenRenderer> gfx;
@@ -133,6 +161,14 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
     const engine::StepReport step = world.step();
     const auto stop = std::chrono::steady_clock::now();
     report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
+    if (recorder && !recorder->addStep(targets, [&] { return world.stateHash(); })) {
+      err << "suturesim: --record: " << recorder->error() << "\n";
+      return kExitRunFailed;
+    }
+  }
+  if (recorder && !recorder->finish(world.stateHash())) {
+    err << "suturesim: --record: " << recorder->error() << "\n";
+    return kExitRunFailed;
   }
   if (gfx) {
     if (!renderDue()) return kExitRunFailed;
@@ -159,6 +195,7 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
   if (video) out << "video: " << options.video << " (" << frames << " frames, " << options.width << "x"
                  << options.height << ", " << options.fps << " fps)\n";
   if (shot) out << "screenshot: " << options.screenshot << " (t = " << shotTime << " s)\n";
+  if (recorder) out << "recording: " << options.record << " (" << recorder->stepCount() << " steps)\n";
   return status;
 }
 
@@ -214,7 +251,8 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
   }
   for (const auto& [option, path] : {std::pair<std::string, std::string>{"--report", options.report},
                                      {"--video", options.video},
-                                     {"--screenshot", options.screenshot}}) {
+                                     {"--screenshot", options.screenshot},
+                                     {"--record", options.record}}) {
     if (path.empty()) continue;
     const std::string problem = checkOutputPath(option, path);
     if (!problem.empty()) {
@@ -232,6 +270,14 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     cues = *c.cues;
   }
 
+  if (!options.record.empty() && !options.headless && hasDisplay()) {
+    err << "suturesim: --record records headless runs so far; add --headless\n";
+    return kExitBadInput;
+  }
+  if (!options.record.empty() && options.measureFpsFrames) {
+    err << "suturesim: --record and --measure-fps do not go together (the physics runs in real time)\n";
+    return kExitBadInput;
+  }
   if (!options.headless && hasDisplay()) {
     const WindowResult w = runWindowSession(scene, options, cues, out, err);
     if (w.opened) return w.status;

@@ -1,4 +1,5 @@
 #include "app/cli.h"
+#include "exercises/recording.h"
 #include "tests/app/process.h"
 
 #include <sys/wait.h>
@@ -72,8 +73,9 @@ TEST(cli_parse, ErrorsAreOneLine) {
   EXPECT_NE(parseError({"run", "a.yaml", "--set", "a..b=1"}).find("empty key"), std::string::npos);
   EXPECT_NE(parseError({"validate", "a.yaml", "--report", "r.json"}).find("only for 'run'"),
             std::string::npos);
-  EXPECT_NE(parseError({"run", "a.yaml", "--record", "r.rec"}).find("unknown option '--record'"),
-            std::string::npos);
+  EXPECT_NE(parseError({"validate", "a.yaml", "--record", "r.rec"}).find("only for 'run'"), std::string::npos);
+  EXPECT_NE(parseError({"run", "a.yaml", "--record", ""}).find("--record: the path is empty"), std::string::npos);
+  EXPECT_NE(parseError({"run", "a.yaml", "--frobnicate"}).find("unknown option '--frobnicate'"), std::string::npos);
 }
 
 using testing_process::readFile;
@@ -122,6 +124,36 @@ TEST_F(cli_binary, RunWritesTheReport) {
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir_)) files += entry.path().extension() == ".json" ? 1 : 0;
   EXPECT_EQ(files, 1);
+}
+
+// --record writes a recording that reads back whole, and two runs record the same state hashes.
+TEST_F(cli_binary, RunRecordsTheSession) {
+  const fs::path a = dir_ / "a.rec", b = dir_ / "b.rec";
+  const std::string args = "run assets/scenes/torsion.yaml --headless --duration 2.5 --set thread.segments=4 --record '";
+  const Result r = run(args + a.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("recording: " + a.string() + " (250 steps)"), std::string::npos) << r.out;
+  ASSERT_EQ(run(args + b.string() + "'").status, 0);
+  const exercises::RecordingRead ra = exercises::readRecordingFile(a.string());
+  const exercises::RecordingRead rb = exercises::readRecordingFile(b.string());
+  ASSERT_TRUE(ra.error.empty()) << ra.error;
+  ASSERT_TRUE(rb.error.empty()) << rb.error;
+  const exercises::Recording& rec = *ra.recording;
+  EXPECT_TRUE(rec.complete);
+  EXPECT_EQ(rec.header.configText, readFile("assets/scenes/torsion.yaml"));
+  EXPECT_EQ(rec.header.exercise, "assets/scenes/torsion.yaml");
+  EXPECT_EQ(rec.header.overrides, std::vector<std::string>{"thread.segments=4"});
+  EXPECT_DOUBLE_EQ(rec.header.timeStep, 0.01);
+  EXPECT_EQ(rec.steps.size(), 250u);
+  // 100 steps a second: hashes after 100, 200 and the last 50.
+  ASSERT_EQ(rec.hashes.size(), 3u);
+  EXPECT_EQ(rec.hashes[2].steps, 250);
+  EXPECT_NE(rec.hashes[0].hash, rec.hashes[1].hash);
+  EXPECT_EQ(rec.header.initialStateHash, rb.recording->header.initialStateHash);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(rec.hashes[i].hash, rb.recording->hashes[i].hash);
+  const Result bad = run("run assets/scenes/torsion.yaml --record '" + (dir_ / "no" / "x.rec").string() + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--record"), std::string::npos) << bad.err;
 }
 
 TEST_F(cli_binary, RunAcceptsOverrides) {
