@@ -15,12 +15,14 @@
 #include "app/render/color_cues.h"
 #include "app/render/offscreen.h"
 #include "app/run_report.h"
+#include "app/validate_command.h"
 #include "app/video/ffmpeg_encoder.h"
 #include "app/video/frame_clock.h"
 #include "app/window/simulation_loop.h"
 #include "app/window/window_session.h"
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
+#include "exercises/exercise_config.h"
 #include "exercises/recording.h"
 
 namespace app {
@@ -236,6 +238,12 @@ int runHeadlessBenchmark(const engine::Scene& scene, const CliOptions& options, 
 }  // namespace
 
 int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) {
+  if (const std::string config = resolveConfigPath(options.scene); exercises::isExerciseConfig(config)) {
+    // The exercise's instruments are not in the engine yet; say so instead of a scene error.
+    err << "suturesim: " << config << " is an exercise config; exercises cannot run yet (the instruments "
+        << "are in progress), 'suturesim validate " << options.scene << "' checks it\n";
+    return kExitBadInput;
+  }
   const engine::SceneLoad load = engine::loadScene(options.scene, options.overrides);
   if (!load.scene) {
     for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";

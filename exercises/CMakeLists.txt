@@ -8,6 +8,7 @@ add_library(suturesim_exercises
   needle.cpp
   frs_dome_knot/dome_geometry.cpp
   frs_dome_knot/dome_mesh.cpp
+  frs_dome_knot/dome_files.cpp
   frs_dome_knot/config.cpp
   exercise_config.cpp
   metrics.cpp

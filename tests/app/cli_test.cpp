@@ -200,6 +200,10 @@ TEST_F(cli_binary, ValidateExerciseConfig) {
   EXPECT_TRUE(r.out.empty()) << r.out;
   // Scenes are still scenes.
   EXPECT_EQ(run("validate assets/scenes/torsion.yaml").status, 0);
+  const Result runIt = run("run frs-dome-knot --headless");
+  EXPECT_EQ(runIt.status, 2);
+  EXPECT_NE(runIt.err.find("is an exercise config; exercises cannot run yet"), std::string::npos) << runIt.err;
+  EXPECT_EQ(lineCount(runIt.err), 1) << runIt.err;
 }
 
 // The first error line of `validate` and `run` on each malformed scene.
