@@ -54,6 +54,7 @@ add_library(suturesim_app
   run_report.cpp
   run_command.cpp
   validate_command.cpp
+  replay_command.cpp
   window/simulation_loop.cpp
   window/window_session.cpp
   window/ui_panel.cpp

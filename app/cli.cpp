@@ -53,6 +53,9 @@ std::string usageText() {
          "  validate SCENE|EXERCISE [--set key=value ...]\n"
          "        check a scene file or an exercise config (a YAML path, or a shipped exercise:\n"
          "        frs-dome-knot); print every problem as file:line:column: message\n"
+         "  replay REC [--verify] [--report OUT.json]\n"
+         "        replay a recording (run --record) headless from its scene file; --verify fails\n"
+         "        unless every recorded state hash matches and the recording is intact\n"
          "\n"
          "options:\n"
          "  --set key=value   change a value of the scene file before it is read, e.g.\n"
@@ -96,13 +99,16 @@ CliParse parseCli(const std::vector<std::string>& args) {
     o.command = Command::Run;
   } else if (command == "validate") {
     o.command = Command::Validate;
+  } else if (command == "replay") {
+    o.command = Command::Replay;
   } else if (!command.empty() && command[0] == '-') {
     return fail("unknown option '" + command + "' (try 'suturesim --help')");
   } else {
-    return fail("unknown command '" + command + "' (commands: run, validate; try 'suturesim --help')");
+    return fail("unknown command '" + command + "' (commands: run, validate, replay; try 'suturesim --help')");
   }
 
   const bool run = o.command == Command::Run;
+  const bool replay = o.command == Command::Replay;
   bool onlyPositional = false;
   for (std::size_t i = 1; i < args.size(); ++i) {
     std::string arg = args[i];
@@ -133,7 +139,17 @@ CliParse parseCli(const std::vector<std::string>& args) {
                                               "--measure-fps", "--cues", "--record"};
     bool runOption = false;
     for (const char* name : kRunOptions) runOption |= arg == name;
-    if (!(arg == "--set" || (run && runOption))) {
+    if (replay) {
+      // replay REC [--headless] [--verify] [--report OUT.json]
+      if (arg == "--headless" || arg == "--verify") {
+        if (haveValue) return fail(arg + " takes no value");
+        (arg == "--verify" ? o.verify : o.headless) = true;
+        continue;
+      }
+      if (arg != "--report") return fail("replay: option '" + arg + "' is not for 'replay' (it takes --verify, --report, --headless)");
+    } else if (arg == "--verify") {
+      return fail(command + ": option '--verify' is only for 'replay'");
+    } else if (!(arg == "--set" || (run && runOption))) {
       if (runOption) return fail(command + ": option '" + arg + "' is only for 'run'");
       return fail(command + ": unknown option '" + arg + "' (try 'suturesim --help')");
     }
@@ -183,6 +199,7 @@ CliParse parseCli(const std::vector<std::string>& args) {
       (arg == "--frames" ? o.frames : o.measureFpsFrames) = n;
     }
   }
+  if (o.scene.empty() && replay) return fail("replay: missing the REC argument (a .rec recording)");
   if (o.scene.empty()) return fail(command + ": missing the SCENE argument (a scene .yaml file)");
   if (o.screenshotAt && o.screenshot.empty()) return fail("--at needs --screenshot OUT.png");
   return CliParse{o, {}};

@@ -18,14 +18,16 @@ enum class Command {
   Version,   ///< print the version
   Run,       ///< run a scene headless
   Validate,  ///< check a scene file
+  Replay,    ///< replay a recording headless (and check its state hashes)
 };
 
 struct CliOptions {
   Command command = Command::Help;
-  std::string scene;                   ///< the scene file (run, validate)
+  std::string scene;                   ///< the scene file (run, validate), the recording (replay)
   std::optional<double> duration;      ///< --duration: overrides the scene's [s] (run)
   std::string report;                  ///< --report: JSON report path (run)
   std::string record;                  ///< --record OUT.rec: session recording (headless run)
+  bool verify = false;                 ///< --verify: a replay fails unless every state hash matches
   std::vector<std::string> overrides;  ///< --set key=value, in order
 
   // Window, rendering and video (run).

@@ -62,7 +62,7 @@ TEST(cli_parse, HelpAndVersion) {
 
 TEST(cli_parse, ErrorsAreOneLine) {
   EXPECT_NE(parseError({}).find("missing command"), std::string::npos);
-  EXPECT_NE(parseError({"replay", "x.rec"}).find("unknown command 'replay'"), std::string::npos);
+  EXPECT_NE(parseError({"frobnicate", "x.rec"}).find("unknown command 'frobnicate'"), std::string::npos);
   EXPECT_NE(parseError({"--frobnicate"}).find("unknown option"), std::string::npos);
   EXPECT_NE(parseError({"run"}).find("missing the SCENE"), std::string::npos);
   EXPECT_NE(parseError({"run", "a.yaml", "b.yaml"}).find("unexpected argument 'b.yaml'"), std::string::npos);
@@ -154,6 +154,51 @@ TEST_F(cli_binary, RunRecordsTheSession) {
   const Result bad = run("run assets/scenes/torsion.yaml --record '" + (dir_ / "no" / "x.rec").string() + "'");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--record"), std::string::npos) << bad.err;
+}
+
+// A recording replays with every state hash matching; a wrong hash or a damaged file fails --verify.
+TEST_F(cli_binary, ReplayVerifiesTheRecordedHashes) {
+  const fs::path rec = dir_ / "r.rec";
+  ASSERT_EQ(run("run assets/scenes/torsion.yaml --headless --duration 2.5 --set thread.segments=4 --record '" +
+                rec.string() + "'")
+                .status,
+            0);
+  const Result ok = run("replay '" + rec.string() + "' --verify");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(ok.err.empty()) << ok.err;
+  EXPECT_NE(ok.out.find("replay: 250 steps (t = 2.500 s), 3 of 3 state hashes match"), std::string::npos) << ok.out;
+
+  // The same session with one hash changed.
+  const exercises::Recording good = *exercises::readRecordingFile(rec.string()).recording;
+  const fs::path wrong = dir_ / "wrong.rec";
+  {
+    exercises::RecordingWriter w(wrong.string(), good.header);
+    for (std::size_t i = 0; i < good.steps.size(); ++i)
+      w.addStep(good.steps[i], [&] { return i + 1 == 200 ? good.hashes[1].hash ^ 1 : good.hashes[i / 100].hash; });
+    ASSERT_TRUE(w.finish(good.hashes[2].hash)) << w.error();
+  }
+  const Result diverged = run("replay '" + wrong.string() + "' --verify");
+  EXPECT_EQ(diverged.status, 1);
+  EXPECT_NE(diverged.err.find("replay diverged at step 200 (t = 2.000 s)"), std::string::npos) << diverged.err;
+  EXPECT_EQ(lineCount(diverged.err), 1) << diverged.err;
+  EXPECT_EQ(run("replay '" + wrong.string() + "'").status, 0);  // without --verify it only reports
+
+  // Cut inside the last chunk: the first two seconds replay and match, --verify fails.
+  std::string bytes = readFile(rec);
+  bytes.resize(bytes.size() - 100);
+  const fs::path cut = dir_ / "cut.rec";
+  std::ofstream(cut, std::ios::binary) << bytes;
+  const Result partial = run("replay '" + cut.string() + "' --verify");
+  EXPECT_EQ(partial.status, 1);
+  EXPECT_NE(partial.out.find("200 steps (t = 2.000 s), 2 of 2 state hashes match"), std::string::npos) << partial.out;
+  EXPECT_NE(partial.err.find("valid up to step 200 (t = 2.000 s)"), std::string::npos) << partial.err;
+
+  const Result notRec = run("replay assets/scenes/torsion.yaml");
+  EXPECT_EQ(notRec.status, 2);
+  EXPECT_NE(notRec.err.find("not a SutureSim recording"), std::string::npos) << notRec.err;
+  EXPECT_NE(parseError({"replay"}).find("missing the REC argument"), std::string::npos);
+  EXPECT_NE(parseError({"replay", "a.rec", "--set", "x=1"}).find("not for 'replay'"), std::string::npos);
+  EXPECT_NE(parseError({"run", "a.yaml", "--verify"}).find("only for 'replay'"), std::string::npos);
 }
 
 TEST_F(cli_binary, RunAcceptsOverrides) {
@@ -267,7 +312,7 @@ TEST_F(cli_binary, HelpListsOnlyWhatExists) {
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("run SCENE"), std::string::npos);
   EXPECT_NE(r.out.find("validate SCENE"), std::string::npos);
-  EXPECT_EQ(r.out.find("replay"), std::string::npos);
+  EXPECT_NE(r.out.find("replay REC"), std::string::npos);
   EXPECT_EQ(r.out.find("bench"), std::string::npos);
   EXPECT_EQ(run("-h").out, r.out);
 }

@@ -1,0 +1,147 @@
+#include "app/replay_command.h"
+
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "app/atomic_file.h"
+#include "app/run_report.h"
+#include "app/validate_command.h"
+#include "engine/scene/scene.h"
+#include "engine/solver/world.h"
+#include "exercises/exercise_config.h"
+#include "exercises/recording.h"
+
+namespace app {
+namespace {
+
+bool readText(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream s;
+  s << in.rdbuf();
+  out = s.str();
+  return true;
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
+  return buf;
+}
+
+}  // namespace
+
+int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& err) {
+  const exercises::RecordingRead read = exercises::readRecordingFile(options.scene);
+  if (!read.recording) {
+    err << "suturesim: " << read.error << "\n";
+    return kExitBadInput;
+  }
+  const bool intact = read.error.empty();
+  if (!intact) err << "suturesim: warning: " << read.error << "; replaying that part\n";
+  const exercises::Recording& rec = *read.recording;
+  const exercises::RecordingHeader& h = rec.header;
+  if (h.engineVersion != exercises::engineVersion())
+    err << "suturesim: warning: recorded with engine " << h.engineVersion << ", this is " << exercises::engineVersion()
+        << "; the state hashes may differ\n";
+
+  if (exercises::isExerciseConfig(resolveConfigPath(h.exercise))) {
+    err << "suturesim: " << options.scene << " records the exercise '" << h.exercise
+        << "'; exercises cannot be replayed yet (the instruments are in progress)\n";
+    return kExitBadInput;
+  }
+  // Scene paths (meshes, material presets) resolve against the scene file, so the replay loads
+  // the file itself and insists that it is the recorded one.
+  std::string text;
+  if (!readText(h.exercise, text)) {
+    err << "suturesim: " << options.scene << ": the recorded scene file '" << h.exercise << "' cannot be read\n";
+    return kExitBadInput;
+  }
+  if (text != h.configText) {
+    err << "suturesim: " << options.scene << ": the scene file '" << h.exercise
+        << "' has changed since the recording; a replay needs the recorded text\n";
+    return kExitBadInput;
+  }
+  const engine::SceneLoad load = engine::loadScene(h.exercise, h.overrides);
+  if (!load.scene) {
+    for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";
+    return kExitBadInput;
+  }
+  const engine::Scene& scene = *load.scene;
+  if (scene.world.timeStep != h.timeStep) {
+    err << "suturesim: " << options.scene << ": recorded with time step " << h.timeStep << " s, the scene has "
+        << scene.world.timeStep << " s\n";
+    return kExitBadInput;
+  }
+
+  engine::World world(scene.world);
+  for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
+  for (const engine::Shape& s : scene.shapes) world.addShape(s);
+  RunReport report(scene, rec.duration());
+
+  // The first mismatch, if any: (steps done, hash found, hash recorded).
+  std::int64_t divergedAt = -1;
+  std::uint64_t found = 0, expected = 0;
+  if (world.stateHash() != h.initialStateHash) {
+    divergedAt = 0;
+    found = world.stateHash();
+    expected = h.initialStateHash;
+  }
+  std::size_t mark = 0, matched = 0;
+  // Scenes have no instruments: the recorded targets (at rest) drive nothing here.
+  for (std::size_t i = 0; i < rec.steps.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const engine::StepReport step = world.step();
+    const auto stop = std::chrono::steady_clock::now();
+    report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
+    const std::int64_t done = static_cast<std::int64_t>(i) + 1;
+    if (mark < rec.hashes.size() && rec.hashes[mark].steps == done) {
+      const std::uint64_t hash = world.stateHash();
+      if (hash == rec.hashes[mark].hash) {
+        ++matched;
+      } else if (divergedAt < 0) {
+        divergedAt = done;
+        found = hash;
+        expected = rec.hashes[mark].hash;
+      }
+      ++mark;
+    }
+  }
+  report.setFinalState(world);
+  out << report.summary();
+
+  char line[256];
+  std::snprintf(line, sizeof line, "replay: %zu steps (t = %.3f s), %zu of %zu state hashes match%s\n",
+                rec.steps.size(), rec.duration(), matched, rec.hashes.size(),
+                divergedAt == 0 ? " (the initial state differs)" : "");
+  out << line;
+  if (!options.report.empty()) {
+    const std::string problem = writeFileAtomically(options.report, report.json());
+    if (!problem.empty()) {
+      err << "suturesim: cannot write the report: " << problem << "\n";
+      return kExitRunFailed;
+    }
+    out << "report: " << options.report << "\n";
+  }
+  if (report.failed()) {
+    err << "suturesim: " << report.failureReason() << "\n";
+    return kExitRunFailed;
+  }
+  if (options.verify && divergedAt >= 0) {
+    std::snprintf(line, sizeof line, "replay diverged at step %lld (t = %.3f s): state hash %s, recorded %s",
+                  static_cast<long long>(divergedAt), static_cast<double>(divergedAt) * h.timeStep, hex(found).c_str(),
+                  hex(expected).c_str());
+    err << "suturesim: " << line << "\n";
+    return kExitRunFailed;
+  }
+  if (options.verify && !intact) {
+    err << "suturesim: --verify: the recording is damaged or incomplete (see the warning above)\n";
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace app
