@@ -62,6 +62,9 @@ std::string usageText() {
          "                    --set thread.segments=80 or --set loads.0.force=[0,0,-15]\n"
          "  --duration S      simulated time [s], instead of the scene's duration\n"
          "  --report OUT.json write the run report (health, timings, breaks, final state)\n"
+         "  --script TRAJ.yaml  headless: drive the instruments by a scripted trajectory (until\n"
+         "                    the instruments exist, a closed left / right driver jaw holds the\n"
+         "                    thread's first / last node)\n"
          "  --record OUT.rec  record the session (config text, time step, instrument targets of\n"
          "                    every step, state hash every simulated second); headless runs\n"
          "  --headless        no window, even with a display\n"
@@ -136,7 +139,7 @@ CliParse parseCli(const std::vector<std::string>& args) {
     }
     static const char* const kRunOptions[] = {"--duration", "--report", "--headless", "--video", "--fps",
                                               "--size", "--screenshot", "--at", "--udp-port", "--frames",
-                                              "--measure-fps", "--cues", "--record"};
+                                              "--measure-fps", "--cues", "--record", "--script"};
     bool runOption = false;
     for (const char* name : kRunOptions) runOption |= arg == name;
     if (replay) {
@@ -174,9 +177,9 @@ CliParse parseCli(const std::vector<std::string>& args) {
     } else if (arg == "--report" || arg == "--record") {
       if (value.empty()) return fail(arg + ": the path is empty");
       (arg == "--report" ? o.report : o.record) = value;
-    } else if (arg == "--video" || arg == "--screenshot" || arg == "--cues") {
+    } else if (arg == "--video" || arg == "--screenshot" || arg == "--cues" || arg == "--script") {
       if (value.empty()) return fail(arg + ": the path is empty");
-      (arg == "--video" ? o.video : arg == "--screenshot" ? o.screenshot : o.colorCues) = value;
+      (arg == "--video" ? o.video : arg == "--screenshot" ? o.screenshot : arg == "--cues" ? o.colorCues : o.script) = value;
     } else if (arg == "--fps") {
       double f = 0;
       if (!parseSeconds(value, f) || !(f >= 1 && f <= 240))

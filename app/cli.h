@@ -27,6 +27,7 @@ struct CliOptions {
   std::optional<double> duration;      ///< --duration: overrides the scene's [s] (run)
   std::string report;                  ///< --report: JSON report path (run)
   std::string record;                  ///< --record OUT.rec: session recording (headless run)
+  std::string script;                  ///< --script TRAJ.yaml: scripted instrument targets (headless run)
   bool verify = false;                 ///< --verify: a replay fails unless every state hash matches
   std::vector<std::string> overrides;  ///< --set key=value, in order
 

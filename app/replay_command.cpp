@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/atomic_file.h"
+#include "app/input/target_driver.h"
 #include "app/run_report.h"
 #include "app/validate_command.h"
 #include "engine/scene/scene.h"
@@ -91,10 +92,11 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
     expected = h.initialStateHash;
   }
   std::size_t mark = 0, matched = 0;
-  // Scenes have no instruments: the recorded targets (at rest) drive nothing here.
+  // The recorded targets act exactly as they did in the run (see stepWithTargets).
+  TargetDriver driver(world);
   for (std::size_t i = 0; i < rec.steps.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
-    const engine::StepReport step = world.step();
+    const engine::StepReport step = stepWithTargets(driver, rec.steps[i], world);
     const auto stop = std::chrono::steady_clock::now();
     report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
     const std::int64_t done = static_cast<std::int64_t>(i) + 1;

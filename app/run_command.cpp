@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app/atomic_file.h"
+#include "app/input/target_driver.h"
 #include "app/render/camera.h"
 #include "app/render/color_cues.h"
 #include "app/render/offscreen.h"
@@ -24,6 +25,7 @@
 #include "engine/solver/world.h"
 #include "exercises/exercise_config.h"
 #include "exercises/recording.h"
+#include "exercises/trajectory.h"
 
 namespace app {
 namespace {
@@ -75,16 +77,18 @@ int finishReport(RunReport& report, const CliOptions& options, std::ostream& out
 // Headless run; with --video or --screenshot every frame is rendered offscreen (EGL) at its
 // simulated time: frame k at k / fps, the screenshot at --at (default: the end).
 int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps, const CliOptions& options,
-                const ColorCues& cues, std::ostream& out, std::ostream& err) {
+                const ColorCues& cues, const exercises::Trajectory* script, std::ostream& out, std::ostream& err) {
   engine::World world(scene.world);
   for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
   for (const engine::Shape& s : scene.shapes) world.addShape(s);
   RunReport report(scene, duration);
 
-  // --record: written as the run goes (see exercises/recording.h). Nothing drives the
-  // instruments in a headless scene run, so every step records the resting targets.
+  // The instruments' targets: at rest on the thread ends with open jaws, or scripted.
+  TargetDriver driver(world);
+  exercises::InstrumentTargets targets = restingTargets(driver, world);
+
+  // --record: written as the run goes (see exercises/recording.h), the targets of every step.
   std::unique_ptr<exercises::RecordingWriter> recorder;
-  const exercises::InstrumentTargets targets{};
   if (!options.record.empty()) {
     exercises::RecordingHeader header;
     header.timeStep = scene.world.timeStep;
@@ -159,8 +163,9 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
 
   for (std::int64_t i = 0; i < steps; ++i) {
     if (gfx && !renderDue()) return kExitRunFailed;
+    if (script) script->sample(world.time(), targets);
     const auto start = std::chrono::steady_clock::now();
-    const engine::StepReport step = world.step();
+    const engine::StepReport step = stepWithTargets(driver, targets, world);
     const auto stop = std::chrono::steady_clock::now();
     report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
     if (recorder && !recorder->addStep(targets, [&] { return world.stateHash(); })) {
@@ -278,13 +283,17 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     cues = *c.cues;
   }
 
-  if (!options.record.empty() && !options.headless && hasDisplay()) {
-    err << "suturesim: --record records headless runs so far; add --headless\n";
-    return kExitBadInput;
-  }
-  if (!options.record.empty() && options.measureFpsFrames) {
-    err << "suturesim: --record and --measure-fps do not go together (the physics runs in real time)\n";
-    return kExitBadInput;
+  for (const auto& [option, value] : {std::pair<std::string, std::string>{"--record", options.record},
+                                      {"--script", options.script}}) {
+    if (value.empty()) continue;
+    if (!options.headless && hasDisplay()) {
+      err << "suturesim: " << option << " works with headless runs so far; add --headless\n";
+      return kExitBadInput;
+    }
+    if (options.measureFpsFrames) {
+      err << "suturesim: " << option << " and --measure-fps do not go together (the physics runs in real time)\n";
+      return kExitBadInput;
+    }
   }
   if (!options.headless && hasDisplay()) {
     const WindowResult w = runWindowSession(scene, options, cues, out, err);
@@ -300,7 +309,17 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     return kExitBadInput;
   }
   if (options.measureFpsFrames) return runHeadlessBenchmark(scene, options, out, err, cues);
-  return runHeadless(scene, duration, static_cast<std::int64_t>(stepCount), options, cues, out, err);
+  std::optional<exercises::Trajectory> script;
+  if (!options.script.empty()) {
+    exercises::TrajectoryLoad t = exercises::loadTrajectory(options.script);
+    if (!t.trajectory) {
+      for (const engine::ConfigError& e : t.errors) err << e.str() << "\n";
+      return kExitBadInput;
+    }
+    script = std::move(t.trajectory);
+  }
+  return runHeadless(scene, duration, static_cast<std::int64_t>(stepCount), options, cues, script ? &*script : nullptr,
+                     out, err);
 }
 
 }  // namespace app

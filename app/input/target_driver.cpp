@@ -54,4 +54,23 @@ void TargetDriver::afterStep(const engine::World& world) {
   }
 }
 
+exercises::InstrumentTargets restingTargets(const TargetDriver& driver, const engine::World& world) {
+  const TargetPair pair = driver.initialTargets(world);
+  exercises::InstrumentTargets t;
+  t[static_cast<int>(instrumentOf(Hand::Left))] = pair[static_cast<int>(Hand::Left)];
+  t[static_cast<int>(instrumentOf(Hand::Right))] = pair[static_cast<int>(Hand::Right)];
+  return t;
+}
+
+engine::StepReport stepWithTargets(TargetDriver& driver, const exercises::InstrumentTargets& targets,
+                                   engine::World& world) {
+  TargetPair pair;
+  pair[static_cast<int>(Hand::Left)] = targets[static_cast<int>(instrumentOf(Hand::Left))];
+  pair[static_cast<int>(Hand::Right)] = targets[static_cast<int>(instrumentOf(Hand::Right))];
+  driver.apply(pair, world);
+  const engine::StepReport report = world.step();
+  driver.afterStep(world);
+  return report;
+}
+
 }  // namespace app

@@ -43,4 +43,12 @@ class TargetDriver {
   std::array<HandState, 2> hands_;
 };
 
+// The needle drivers' targets (in exercises::InstrumentTargets order) at rest on the bound thread
+// nodes with open jaws; the scissors rest at the origin, open.
+exercises::InstrumentTargets restingTargets(const TargetDriver& driver, const engine::World& world);
+// One World::step() with the needle drivers' targets applied through the driver (the scissors
+// have nothing to drive yet). Runs and replays share it, so both step alike.
+engine::StepReport stepWithTargets(TargetDriver& driver, const exercises::InstrumentTargets& targets,
+                                   engine::World& world);
+
 }  // namespace app

@@ -201,6 +201,36 @@ TEST_F(cli_binary, ReplayVerifiesTheRecordedHashes) {
   EXPECT_NE(parseError({"run", "a.yaml", "--verify"}).find("only for 'replay'"), std::string::npos);
 }
 
+// A scripted run moves the thread end that the right driver grasps; its recording replays with
+// the same hashes because the replay applies the recorded targets.
+TEST_F(cli_binary, ScriptedRunRecordsAndReplaysItsTargets) {
+  const fs::path script = dir_ / "lift.yaml";
+  std::ofstream(script) << "keyframes:\n"
+                           "  - {time: 0, instrument: right_driver, position: [0.05, 0, 0], orientation: {axis: [0, 0, 1], angle: 0}, jaw: 0}\n"
+                           "  - {time: 1, instrument: right_driver, position: [0.05, 0, 0.01], orientation: {axis: [0, 0, 1], angle: 0}, jaw: 0}\n";
+  const fs::path scripted = dir_ / "s.rec", still = dir_ / "still.rec";
+  const std::string args = "run assets/scenes/torsion.yaml --headless --duration 1.5 --set thread.segments=4 ";
+  const Result r = run(args + "--script '" + script.string() + "' --record '" + scripted.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(run(args + "--record '" + still.string() + "'").status, 0);
+  const exercises::Recording a = *exercises::readRecordingFile(scripted.string()).recording;
+  const exercises::Recording b = *exercises::readRecordingFile(still.string()).recording;
+  ASSERT_EQ(a.steps.size(), 150u);
+  // Half way the target is half way up (smooth in time), with the jaw closed.
+  const exercises::InstrumentTarget& mid = a.steps[50][static_cast<int>(exercises::Instrument::RightDriver)];
+  EXPECT_NEAR(mid.position.z(), 0.005, 1e-12);
+  EXPECT_TRUE(mid.grasping());
+  EXPECT_NE(a.hashes[0].hash, b.hashes[0].hash);  // the end moved
+  const Result replay = run("replay '" + scripted.string() + "' --verify");
+  EXPECT_EQ(replay.status, 0) << replay.err;
+  EXPECT_NE(replay.out.find("2 of 2 state hashes match"), std::string::npos) << replay.out;
+
+  std::ofstream(dir_ / "bad.yaml") << "keyframes:\n  - {time: 0, instrument: forceps}\n";
+  const Result bad = run(args + "--script '" + (dir_ / "bad.yaml").string() + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("bad.yaml:2:27: unknown keyframes[0].instrument 'forceps'"), std::string::npos) << bad.err;
+}
+
 TEST_F(cli_binary, RunAcceptsOverrides) {
   const fs::path report = dir_ / "r.json";
   const Result r = run("run assets/scenes/torsion.yaml --duration 0.02 --set thread.segments=4 --report '" +
