@@ -204,21 +204,23 @@ TEST_F(cli_binary, ReplayVerifiesTheRecordedHashes) {
 // A scripted run moves the thread end that the right driver grasps; its recording replays with
 // the same hashes because the replay applies the recorded targets.
 TEST_F(cli_binary, ScriptedRunRecordsAndReplaysItsTargets) {
-  const fs::path script = dir_ / "lift.yaml";
-  std::ofstream(script) << "keyframes:\n"
-                           "  - {time: 0, instrument: right_driver, position: [0.05, 0, 0], orientation: {axis: [0, 0, 1], angle: 0}, jaw: 0}\n"
-                           "  - {time: 1, instrument: right_driver, position: [0.05, 0, 0.01], orientation: {axis: [0, 0, 1], angle: 0}, jaw: 0}\n";
+  const std::string script = "assets/trajectories/pendulum-lift.yaml";
   const fs::path scripted = dir_ / "s.rec", still = dir_ / "still.rec";
-  const std::string args = "run assets/scenes/torsion.yaml --headless --duration 1.5 --set thread.segments=4 ";
-  const Result r = run(args + "--script '" + script.string() + "' --record '" + scripted.string() + "'");
+  const std::string args = "run assets/scenes/pendulum.yaml --headless --duration 1.2 --set thread.segments=10 ";
+  const Result r = run(args + "--script " + script + " --record '" + scripted.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(run(args + "--record '" + still.string() + "'").status, 0);
   const exercises::Recording a = *exercises::readRecordingFile(scripted.string()).recording;
   const exercises::Recording b = *exercises::readRecordingFile(still.string()).recording;
-  ASSERT_EQ(a.steps.size(), 150u);
-  // Half way the target is half way up (smooth in time), with the jaw closed.
-  const exercises::InstrumentTarget& mid = a.steps[50][static_cast<int>(exercises::Instrument::RightDriver)];
-  EXPECT_NEAR(mid.position.z(), 0.005, 1e-12);
+  ASSERT_EQ(a.steps.size(), 1200u);
+  // On the way up with the jaw closed; the end's target at the key of t = 1 s.
+  const exercises::InstrumentTarget& mid = a.steps[500][static_cast<int>(exercises::Instrument::RightDriver)];
+  EXPECT_GT(mid.position.z(), 0.001);
+  EXPECT_LT(mid.position.z(), 0.019);
+  EXPECT_LT((a.steps[1000][static_cast<int>(exercises::Instrument::RightDriver)].position - engine::Vec3(0.08, 0, 0.02))
+                .norm(),
+            1e-9);
+  EXPECT_NE(r.out.find("breaks 0"), std::string::npos) << r.out;
   EXPECT_TRUE(mid.grasping());
   EXPECT_NE(a.hashes[0].hash, b.hashes[0].hash);  // the end moved
   const Result replay = run("replay '" + scripted.string() + "' --verify");
