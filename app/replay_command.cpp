@@ -8,12 +8,14 @@
 
 #include "app/atomic_file.h"
 #include "app/input/target_driver.h"
+#include "app/render/color_cues.h"
 #include "app/run_report.h"
 #include "app/validate_command.h"
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
 #include "exercises/exercise_config.h"
 #include "exercises/recording.h"
+#include "exercises/world_metrics.h"
 
 namespace app {
 namespace {
@@ -94,11 +96,13 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
   std::size_t mark = 0, matched = 0;
   // The recorded targets act exactly as they did in the run (see stepWithTargets).
   TargetDriver driver(world);
+  exercises::WorldMetrics metrics(h.timeStep, ColorCues{}.tension.warningFraction);
   for (std::size_t i = 0; i < rec.steps.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
     const engine::StepReport step = stepWithTargets(driver, rec.steps[i], world);
     const auto stop = std::chrono::steady_clock::now();
     report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
+    metrics.addStep(world, rec.steps[i], {});
     const std::int64_t done = static_cast<std::int64_t>(i) + 1;
     if (mark < rec.hashes.size() && rec.hashes[mark].steps == done) {
       const std::uint64_t hash = world.stateHash();
@@ -113,6 +117,7 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
     }
   }
   report.setFinalState(world);
+  report.setMetrics(metrics.metrics());
   out << report.summary();
 
   char line[256];

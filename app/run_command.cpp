@@ -26,6 +26,7 @@
 #include "exercises/exercise_config.h"
 #include "exercises/recording.h"
 #include "exercises/trajectory.h"
+#include "exercises/world_metrics.h"
 
 namespace app {
 namespace {
@@ -86,6 +87,8 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
   // The instruments' targets: at rest on the thread ends with open jaws, or scripted.
   TargetDriver driver(world);
   exercises::InstrumentTargets targets = restingTargets(driver, world);
+  // No instrument bodies yet, so no instrument contacts.
+  exercises::WorldMetrics metrics(scene.world.timeStep, cues.tension.warningFraction);
 
   // --record: written as the run goes (see exercises/recording.h), the targets of every step.
   std::unique_ptr<exercises::RecordingWriter> recorder;
@@ -168,6 +171,7 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
     const engine::StepReport step = stepWithTargets(driver, targets, world);
     const auto stop = std::chrono::steady_clock::now();
     report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
+    metrics.addStep(world, targets, {});
     if (recorder && !recorder->addStep(targets, [&] { return world.stateHash(); })) {
       err << "suturesim: --record: " << recorder->error() << "\n";
       return kExitRunFailed;
@@ -191,6 +195,7 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
     }
   }
   report.setFinalState(world);
+  report.setMetrics(metrics.metrics());
   if (video) {
     const std::string error = encoder.finish();
     if (!error.empty()) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <type_traits>
 
 #include "app/cli.h"
 #include "app/json_writer.h"
@@ -114,6 +115,32 @@ std::string RunReport::json() const {
   w.key("solver_failures").integer(health_.solverFailures);
   w.key("max_tension").number(health_.maxTension);
   w.endObject();
+  if (metrics_) {
+    const exercises::Metrics& m = *metrics_;
+    w.key("metrics").beginObject();
+    w.key("tension").beginObject(true);
+    w.key("max").number(m.tensionMax);
+    w.key("mean").number(m.tensionMean);
+    w.key("std").number(m.tensionStd);
+    w.endObject();
+    w.key("time_over_warning").number(m.timeOverWarning);
+    w.key("breakages").integer(m.breakages);
+    const auto perInstrument = [&](const char* key, const auto& values) {
+      w.key(key).beginObject(true);
+      for (int i = 0; i < exercises::kInstrumentCount; ++i) {
+        w.key(exercises::kInstrumentNames[static_cast<std::size_t>(i)]);
+        if constexpr (std::is_integral_v<std::decay_t<decltype(values[0])>>)
+          w.integer(values[static_cast<std::size_t>(i)]);
+        else
+          w.number(values[static_cast<std::size_t>(i)]);
+      }
+      w.endObject();
+    };
+    perInstrument("path_length", m.pathLength);
+    perInstrument("collisions", m.collisions);
+    perInstrument("collision_time", m.collisionTime);
+    w.endObject();
+  }
   w.key("failure");
   if (failed())
     w.string(failureReason());

@@ -3,6 +3,7 @@
 // written as JSON (the `suturesim run --report` contract, DESIGN.md "CLI").
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "engine/scene/scene.h"
 #include "engine/solver/step_report.h"
 #include "engine/solver/world.h"
+#include "exercises/metrics.h"
 
 namespace app {
 
@@ -39,6 +41,9 @@ class RunReport {
   void addStep(const engine::StepReport& step, const std::vector<engine::BreakEvent>& breaks, double wallMs);
   // After the last step.
   void setFinalState(const engine::World& world);
+  // The run's exercise metrics (tension statistics, time over the warning, instrument paths and
+  // collisions), written as "metrics" in the JSON.
+  void setMetrics(const exercises::Metrics& metrics) { metrics_ = metrics; }
 
   std::int64_t steps() const { return static_cast<std::int64_t>(wallMs_.size()); }
   const RunHealth& health() const { return health_; }
@@ -67,6 +72,7 @@ class RunReport {
   std::vector<int> segments_;
   std::vector<double> wallMs_;
   RunHealth health_;
+  std::optional<exercises::Metrics> metrics_;
   engine::Real firstFailureTime_ = 0;
   std::vector<engine::BreakEvent> breaks_;
   engine::Real simTime_ = 0;

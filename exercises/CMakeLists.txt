@@ -12,6 +12,7 @@ add_library(suturesim_exercises
   frs_dome_knot/config.cpp
   exercise_config.cpp
   metrics.cpp
+  world_metrics.cpp
 )
 target_link_libraries(suturesim_exercises PUBLIC suturesim_engine suturesim_scene PRIVATE yaml-cpp)
 target_compile_options(suturesim_exercises PRIVATE ${SUTURESIM_WARNINGS})

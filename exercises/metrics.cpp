@@ -23,11 +23,18 @@ double Metrics::totalCollisionTime() const {
   return t;
 }
 
-MetricsAccumulator::MetricsAccumulator(double timeStep, double warningTension) : h_(timeStep), warning_(warningTension) {}
+MetricsAccumulator::MetricsAccumulator(double timeStep, double warningFraction)
+    : h_(timeStep), warning_(warningFraction) {}
 
 void MetricsAccumulator::addStep(const StepSample& s) {
   double peak = 0;
-  for (double t : s.tensions) peak = std::max(peak, t);
+  bool over = false;
+  for (const ThreadTensionSample& thread : s.threads) {
+    double threadPeak = 0;
+    for (double t : thread.tensions) threadPeak = std::max(threadPeak, t);
+    peak = std::max(peak, threadPeak);
+    over = over || threadPeak >= warning_ * thread.ruptureForce;
+  }
   ++m_.steps;
   m_.time = static_cast<double>(m_.steps) * h_;
   m_.tensionMax = std::max(m_.tensionMax, peak);
@@ -35,7 +42,7 @@ void MetricsAccumulator::addStep(const StepSample& s) {
   const double delta = peak - meanTension_;
   meanTension_ += delta / static_cast<double>(m_.steps);
   m2Tension_ += delta * (peak - meanTension_);
-  if (peak >= warning_) m_.timeOverWarning += h_;
+  if (over) m_.timeOverWarning += h_;
   m_.breakages += s.breaks;
   for (std::size_t i = 0; i < s.tips.size(); ++i) {
     // The first step has no previous position: the path starts there.

@@ -12,9 +12,15 @@
 
 namespace exercises {
 
+// One thread's segment tensions after a step.
+struct ThreadTensionSample {
+  std::span<const double> tensions;  ///< per segment [N]
+  double ruptureForce = 0;           ///< of the thread's material [N]
+};
+
 // What one step did.
 struct StepSample {
-  std::span<const double> tensions;                   ///< every segment's tension, all threads [N]
+  std::span<const ThreadTensionSample> threads;
   std::array<engine::Vec3, kInstrumentCount> tips{};  ///< instrument tip positions after the step [m]
   std::array<bool, kInstrumentCount> colliding{};     ///< instrument touching the dome or an eyelet
   int breaks = 0;                                     ///< thread ruptures in this step
@@ -27,7 +33,7 @@ struct Metrics {
   double tensionMax = 0;            ///< [N]
   double tensionMean = 0;           ///< [N]
   double tensionStd = 0;            ///< population standard deviation [N]
-  double timeOverWarning = 0;       ///< time with the peak tension at or above the warning [s]
+  double timeOverWarning = 0;       ///< time with some thread at or above its warning tension [s]
   int breakages = 0;
   std::array<double, kInstrumentCount> pathLength{};  ///< tip path per instrument [m]
   std::array<int, kInstrumentCount> collisions{};     ///< contacts begun, per instrument
@@ -47,16 +53,16 @@ struct Score {
 
 class MetricsAccumulator {
  public:
-  // timeStep: the fixed step [s]; warningTension: the tension cue's threshold [N]
-  // (tension_warning x the material's rupture force).
-  MetricsAccumulator(double timeStep, double warningTension);
+  // timeStep: the fixed step [s]; warningFraction: the tension cue's threshold as a fraction of
+  // each thread's rupture force (a config's cues.tension_warning) [-].
+  MetricsAccumulator(double timeStep, double warningFraction);
 
   void addStep(const StepSample& sample);
   Metrics metrics() const;
 
  private:
   double h_;
-  double warning_;
+  double warning_;  // fraction of the rupture force
   Metrics m_;
   double meanTension_ = 0, m2Tension_ = 0;  // Welford's running mean and sum of squared deviations
   std::array<engine::Vec3, kInstrumentCount> lastTips_{};

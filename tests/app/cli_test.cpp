@@ -226,6 +226,19 @@ TEST_F(cli_binary, ScriptedRunRecordsAndReplaysItsTargets) {
   const Result replay = run("replay '" + scripted.string() + "' --verify");
   EXPECT_EQ(replay.status, 0) << replay.err;
   EXPECT_NE(replay.out.find("2 of 2 state hashes match"), std::string::npos) << replay.out;
+  // The run and its replay report the same metrics; the right driver's path is the script's.
+  const fs::path runJson = dir_ / "run.json", replayJson = dir_ / "replay.json";
+  ASSERT_EQ(run(args + "--script " + script + " --report '" + runJson.string() + "'").status, 0);
+  ASSERT_EQ(run("replay '" + scripted.string() + "' --report '" + replayJson.string() + "'").status, 0);
+  const auto metricsOf = [](const std::string& json) {
+    const std::size_t at = json.find("\"metrics\"");
+    return at == std::string::npos ? std::string() : json.substr(at, json.find("\"failure\"") - at);
+  };
+  const std::string m = metricsOf(readFile(runJson));
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m, metricsOf(readFile(replayJson)));
+  EXPECT_NE(m.find("\"tension\": {\"max\": "), std::string::npos) << m;
+  EXPECT_NE(m.find("\"left_driver\": 0, \"right_driver\": 0.04"), std::string::npos) << m;
 
   std::ofstream(dir_ / "bad.yaml") << "keyframes:\n  - {time: 0, instrument: forceps}\n";
   const Result bad = run(args + "--script '" + (dir_ / "bad.yaml").string() + "'");

@@ -10,25 +10,47 @@ namespace {
 
 using engine::Vec3;
 
-StepSample sample(const std::vector<double>& tensions) {
-  StepSample s;
-  s.tensions = tensions;
-  return s;
-}
+// One thread of rupture force 20 N.
+struct OneThread {
+  std::vector<double> tensions;
+  ThreadTensionSample thread;
+  StepSample sample;
+  explicit OneThread(std::vector<double> t) : tensions(std::move(t)) {
+    thread.tensions = tensions;
+    thread.ruptureForce = 20;
+    sample.threads = std::span<const ThreadTensionSample>(&thread, 1);
+  }
+};
 
 TEST(Metrics, TensionStatisticsOfThePeakPerStep) {
-  MetricsAccumulator acc(0.5, 10.0);
+  MetricsAccumulator acc(0.5, 0.5);
   // Peaks 2, 4, 12, 6: mean 6, population variance (16 + 4 + 36 + 0) / 4 = 14.
   const std::vector<std::vector<double>> steps = {{1, 2, 0.5}, {4, 3}, {12, 11.9}, {6}};
-  for (const auto& t : steps) acc.addStep(sample(t));
+  for (const auto& t : steps) acc.addStep(OneThread(t).sample);
   const Metrics m = acc.metrics();
   EXPECT_EQ(m.steps, 4);
   EXPECT_DOUBLE_EQ(m.time, 2.0);
   EXPECT_DOUBLE_EQ(m.tensionMax, 12);
   EXPECT_DOUBLE_EQ(m.tensionMean, 6);
   EXPECT_NEAR(m.tensionStd, std::sqrt(14.0), 1e-12);
-  // Only the third step's peak is over 10 N.
+  // Only the third step's peak is over half of 20 N.
   EXPECT_DOUBLE_EQ(m.timeOverWarning, 0.5);
+}
+
+// Each thread against its own rupture force.
+TEST(Metrics, WarningPerThread) {
+  MetricsAccumulator acc(0.1, 0.5);
+  const std::vector<double> strong = {8}, weak = {6};
+  ThreadTensionSample threads[2];
+  threads[0] = {strong, 20};  // 8 N of 20: under its 10 N warning
+  threads[1] = {weak, 10};    // 6 N of 10: over its 5 N warning
+  StepSample s;
+  s.threads = threads;
+  acc.addStep(s);
+  threads[1].ruptureForce = 20;
+  acc.addStep(s);
+  EXPECT_DOUBLE_EQ(acc.metrics().timeOverWarning, 0.1);
+  EXPECT_DOUBLE_EQ(acc.metrics().tensionMax, 8);
 }
 
 TEST(Metrics, EmptyRun) {
@@ -42,12 +64,9 @@ TEST(Metrics, EmptyRun) {
 // Welford stays exact where the naive sum of squares loses everything: a large constant tension
 // with a tiny wobble.
 TEST(Metrics, StableStandardDeviation) {
-  MetricsAccumulator acc(1e-3, 1e9);
+  MetricsAccumulator acc(1e-3, 0.5);
   const int n = 200000;
-  for (int i = 0; i < n; ++i) {
-    const std::vector<double> t = {1e6 + (i % 2 == 0 ? 1e-3 : -1e-3)};
-    acc.addStep(sample(t));
-  }
+  for (int i = 0; i < n; ++i) acc.addStep(OneThread({1e6 + (i % 2 == 0 ? 1e-3 : -1e-3)}).sample);
   EXPECT_NEAR(acc.metrics().tensionStd, 1e-3, 1e-9);
   EXPECT_NEAR(acc.metrics().tensionMean, 1e6, 1e-6);
 }

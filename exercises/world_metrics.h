@@ -1,0 +1,27 @@
+#pragma once
+// Feeds a MetricsAccumulator from the engine's world after each step.
+
+#include <array>
+#include <vector>
+
+#include "engine/solver/world.h"
+#include "exercises/metrics.h"
+
+namespace exercises {
+
+class WorldMetrics {
+ public:
+  WorldMetrics(double timeStep, double warningFraction) : accumulator_(timeStep, warningFraction) {}
+
+  // After World::step(): the threads' tensions and the step's breaks come from the world; the
+  // instruments' tip positions (their targets until the instruments exist) and contacts from the caller.
+  void addStep(const engine::World& world, const InstrumentTargets& tips, const std::array<bool, kInstrumentCount>& colliding);
+  Metrics metrics() const { return accumulator_.metrics(); }
+
+ private:
+  MetricsAccumulator accumulator_;
+  std::vector<std::vector<double>> tensions_;  // per thread, reused from step to step
+  std::vector<ThreadTensionSample> threads_;
+};
+
+}  // namespace exercises
