@@ -10,6 +10,7 @@ add_library(suturesim_exercises
   frs_dome_knot/dome_mesh.cpp
   frs_dome_knot/dome_files.cpp
   frs_dome_knot/config.cpp
+  frs_dome_knot/world_builder.cpp
   exercise_config.cpp
   metrics.cpp
   world_metrics.cpp

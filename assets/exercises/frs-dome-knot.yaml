@@ -28,6 +28,12 @@ cues:
   instrument_force_warning: 5.0   # [N] on an instrument from its contacts
   dome_force_warning: 2.0         # [N] contact force on the dome or an eyelet
 
+# Coulomb friction of the thread on the dome's skin and on the eyelets: assumptions (silicone
+# skin against braided suture is grippy, a smooth metal ring less so).
+friction:
+  dome: 0.3
+  eyelets: 0.2
+
 # Score = max_score - penalties, not below 0: the FLS form "600 - time - penalties" (CSV rows
 # fls5_score_formula, tassl_formula). One point per second as in FLS; the other weights are
 # this project's choice (the official penalty weights are not published).

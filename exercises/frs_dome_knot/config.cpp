@@ -13,12 +13,14 @@ namespace {
 using engine::Real;
 
 constexpr std::string_view kRootKeys[] = {"exercise", "time_step", "time_limit", "geometry", "eyelets",
-                                          "needle",   "thread",    "script",     "cues",     "scoring"};
+                                          "needle",   "thread",    "script",     "cues",     "scoring",
+                                          "friction"};
 constexpr std::string_view kRequired[] = {"exercise", "geometry", "eyelets", "needle", "thread"};
 constexpr std::string_view kThreadKeys[] = {"material", "length", "segments"};
 constexpr std::string_view kCueKeys[] = {"tension_warning", "instrument_force_warning", "dome_force_warning"};
 constexpr std::string_view kScoringKeys[] = {"max_score", "time",          "time_over_warning", "breakage",
                                              "collision", "collision_time", "path_length"};
+constexpr std::string_view kFrictionKeys[] = {"dome", "eyelets"};
 constexpr std::string_view kExercises[] = {kFrsDomeKnotName};
 constexpr int kMaxSegments = 2000;
 
@@ -57,6 +59,11 @@ class ConfigParser {
         parseCues(v, c.cues);
       } else if (key == "scoring") {
         parseScoring(v, c.scoring);
+      } else if (key == "friction") {
+        reader_.forEachEntry(v, "friction", kFrictionKeys, [&](const std::string& k, const YAML::Node& f) {
+          reader_.readReal(f, "friction." + k, k == "dome" ? c.domeFriction : c.eyeletFriction, engine::isNonNegative,
+                           "be at least 0");
+        });
       }
     });
     reader_.requireKeys(root, "the exercise config", kRequired);

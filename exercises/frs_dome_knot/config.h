@@ -13,7 +13,8 @@
 //   cues: {tension_warning: 0.5, instrument_force_warning: 5, dome_force_warning: 2}   # optional
 //   scoring: {max_score: 600, time: 1, time_over_warning: 10, breakage: 100,          # optional
 //             collision: 5, collision_time: 10, path_length: 20}
-// Missing optional keys keep the defaults of CueThresholds and ScoringWeights.
+//   friction: {dome: 0.3, eyelets: 0.2}   # optional: Coulomb coefficients against the thread
+// Missing optional keys keep the defaults of CueThresholds, ScoringWeights and below.
 
 #include <array>
 #include <optional>
@@ -46,6 +47,8 @@ struct FrsDomeKnotConfig {
   std::optional<Trajectory> script;
   CueThresholds cues;
   ScoringWeights scoring;
+  engine::Real domeFriction = 0.3;    ///< thread on the dome's skin [-] (assumption)
+  engine::Real eyeletFriction = 0.2;  ///< thread on an eyelet [-] (assumption)
 };
 
 // config is set exactly when errors is empty.

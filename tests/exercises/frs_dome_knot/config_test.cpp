@@ -31,6 +31,8 @@ TEST(FrsDomeKnotConfig, ShippedConfig) {
   EXPECT_FALSE(c.script);
   EXPECT_DOUBLE_EQ(c.cues.tensionWarning, 0.5);
   EXPECT_DOUBLE_EQ(c.scoring.pathLength, 20);
+  EXPECT_DOUBLE_EQ(c.domeFriction, 0.3);
+  EXPECT_DOUBLE_EQ(c.eyeletFriction, 0.2);
 }
 
 TEST(FrsDomeKnotConfig, OverridesAndDefaults) {
@@ -92,6 +94,7 @@ TEST(FrsDomeKnotConfig, ErrorsAtTheirPlace) {
       {good + "scoring: {colision: 3}\n", 6, 11, "unknown key 'colision' in scoring (did you mean 'collision'?)"},
       {good + "script: nowhere.yaml\n", 6, 9, "script: no such file 'nowhere.yaml'"},
       {good + "speed: 2\n", 6, 1, "unknown key 'speed' in the exercise config"},
+      {good + "friction: {dome: -0.1}\n", 6, 18, "friction.dome must be at least 0"},
   };
   for (const Case& c : cases) {
     const std::string file = dir.write("assets/exercises/x.yaml", head + c.text);

@@ -1,0 +1,54 @@
+#include "exercises/frs_dome_knot/world_builder.h"
+
+#include <filesystem>
+
+#include "engine/collision/triangle_mesh.h"
+#include "engine/math/so3.h"
+#include "exercises/frs_dome_knot/dome_mesh.h"
+
+namespace exercises {
+
+std::optional<FrsDomeKnotWorld> buildFrsDomeKnotWorld(const FrsDomeKnotConfig& c, std::string& error) {
+  FrsDomeKnotWorld w;
+  w.def.timeStep = c.timeStep;
+  w.def.gravity = engine::Vec3(0, 0, -9.81);
+
+  const std::string meshFile = (std::filesystem::path(c.geometryPath).parent_path() / kDomeMeshFile).string();
+  // The OBJ is in metres, in the dome frame, which is the world frame.
+  engine::Shape dome;
+  dome.type = engine::ShapeType::Mesh;
+  dome.mesh = engine::loadTriangleMesh(meshFile, 1.0, error);
+  if (!dome.mesh) return std::nullopt;
+  dome.friction = c.domeFriction;
+  w.shapes.push_back(dome);
+
+  std::array<engine::Vec3, 2> centres;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const EyeletDef* e = c.geometry.findEyelet(c.eyelets[i]);
+    if (e == nullptr) {
+      error = "no eyelet '" + c.eyelets[i] + "' in " + c.geometryPath;
+      return std::nullopt;
+    }
+    const EyeletPose p = c.geometry.pose(*e);
+    engine::Shape ring;
+    ring.type = engine::ShapeType::Torus;
+    // A torus lies in its local xy plane: its z axis is the ring's axis.
+    ring.pose.position = p.center;
+    ring.pose.rotation = engine::alignRotation(engine::Vec3::UnitZ(), p.axis);
+    ring.ringRadius = e->ringRadius;
+    ring.radius = e->tubeRadius;
+    ring.friction = c.eyeletFriction;
+    w.shapes.push_back(ring);
+    centres[i] = p.center;
+  }
+
+  w.thread.material = c.material;
+  w.thread.length = c.threadLength;
+  w.thread.segments = c.segments;
+  const engine::Vec3 direction = (centres[1] - centres[0]).normalized();
+  w.thread.direction = direction;
+  w.thread.start = 0.5 * (centres[0] + centres[1]) - 0.5 * c.threadLength * direction;
+  return w;
+}
+
+}  // namespace exercises

@@ -1,0 +1,64 @@
+#include "exercises/frs_dome_knot/world_builder.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/solver/world.h"
+#include "tests/exercises/test_support.h"
+
+namespace exercises {
+namespace {
+
+FrsDomeKnotWorld build() {
+  const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml");
+  EXPECT_TRUE(load.config) << test::allErrors(load.errors);
+  std::string error;
+  const std::optional<FrsDomeKnotWorld> w = buildFrsDomeKnotWorld(load.config.value_or(FrsDomeKnotConfig{}), error);
+  EXPECT_TRUE(w) << error;
+  return w.value_or(FrsDomeKnotWorld{});
+}
+
+TEST(FrsDomeKnotWorld, ThreadStartsThroughBothEyelets) {
+  const FrsDomeKnotWorld w = build();
+  ASSERT_EQ(w.shapes.size(), 3u);
+  EXPECT_EQ(w.shapes[0].type, engine::ShapeType::Mesh);
+  for (int i = 1; i <= 2; ++i) {
+    const engine::Shape& ring = w.shapes[static_cast<std::size_t>(i)];
+    EXPECT_EQ(ring.type, engine::ShapeType::Torus);
+    // The thread's line goes through the ring's centre along its axis (within the line's angle
+    // to the axis, which the dome's curvature tilts).
+    const engine::Vec3 axis = ring.pose.rotation.col(2);
+    EXPECT_GT(std::abs(axis.dot(w.thread.direction)), 0.99);
+    const engine::Vec3 toCentre = ring.pose.position - w.thread.start;
+    EXPECT_LT((toCentre - toCentre.dot(w.thread.direction) * w.thread.direction).norm(), 1e-12);
+    // The straight thread is clear of the ring: the hole's radius exceeds the thread's.
+    EXPECT_GT(ring.closest(ring.pose.position).distance, w.thread.material.collisionDiameter);
+  }
+  EXPECT_DOUBLE_EQ(w.shapes[0].friction, 0.3);
+  EXPECT_DOUBLE_EQ(w.def.timeStep, 1e-3);
+}
+
+// The world steps: the thread falls onto the rings and the dome, with no NaN and shallow contacts.
+TEST(FrsDomeKnotWorld, ThreadSettlesOnTheEyelets) {
+  FrsDomeKnotWorld w = build();
+  w.thread.segments = 30;
+  engine::World world(w.def);
+  world.createThread(w.thread);
+  for (const engine::Shape& s : w.shapes) world.addShape(s);
+  int contacts = 0;
+  double penetration = 0;
+  for (int i = 0; i < 60; ++i) {
+    const engine::StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0) << "step " << i;
+    contacts = std::max(contacts, r.contacts);
+    penetration = std::max(penetration, r.maxShapePenetration);
+  }
+  EXPECT_GT(contacts, 0);
+  EXPECT_LT(penetration, 0.1 * w.thread.material.collisionDiameter);
+  // Held by the rings: the thread between them has not fallen to the dome (4 mm below the centres).
+  const std::vector<engine::ThreadNode>& nodes = world.threads()[0].nodes();
+  const engine::Vec3 mid = nodes[nodes.size() / 2].x;
+  EXPECT_GT(mid.norm(), 0.090 + 0.001) << mid.transpose();
+}
+
+}  // namespace
+}  // namespace exercises
