@@ -288,14 +288,13 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     cues = *c.cues;
   }
 
+  if (!options.script.empty() && !options.headless && hasDisplay()) {
+    err << "suturesim: --script drives headless runs (in the window the devices drive); add --headless\n";
+    return kExitBadInput;
+  }
   for (const auto& [option, value] : {std::pair<std::string, std::string>{"--record", options.record},
                                       {"--script", options.script}}) {
-    if (value.empty()) continue;
-    if (!options.headless && hasDisplay()) {
-      err << "suturesim: " << option << " works with headless runs so far; add --headless\n";
-      return kExitBadInput;
-    }
-    if (options.measureFpsFrames) {
+    if (!value.empty() && options.measureFpsFrames) {
       err << "suturesim: " << option << " and --measure-fps do not go together (the physics runs in real time)\n";
       return kExitBadInput;
     }

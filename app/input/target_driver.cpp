@@ -55,11 +55,7 @@ void TargetDriver::afterStep(const engine::World& world) {
 }
 
 exercises::InstrumentTargets restingTargets(const TargetDriver& driver, const engine::World& world) {
-  const TargetPair pair = driver.initialTargets(world);
-  exercises::InstrumentTargets t;
-  t[static_cast<int>(instrumentOf(Hand::Left))] = pair[static_cast<int>(Hand::Left)];
-  t[static_cast<int>(instrumentOf(Hand::Right))] = pair[static_cast<int>(Hand::Right)];
-  return t;
+  return instrumentTargets(driver.initialTargets(world));
 }
 
 engine::StepReport stepWithTargets(TargetDriver& driver, const exercises::InstrumentTargets& targets,

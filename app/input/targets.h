@@ -25,4 +25,12 @@ inline exercises::Instrument instrumentOf(Hand h) {
   return h == Hand::Left ? exercises::Instrument::LeftDriver : exercises::Instrument::RightDriver;
 }
 
+// The two hands' targets as the instruments' (the scissors at rest).
+inline exercises::InstrumentTargets instrumentTargets(const TargetPair& pair) {
+  exercises::InstrumentTargets t;
+  t[static_cast<int>(instrumentOf(Hand::Left))] = pair[static_cast<int>(Hand::Left)];
+  t[static_cast<int>(instrumentOf(Hand::Right))] = pair[static_cast<int>(Hand::Right)];
+  return t;
+}
+
 }  // namespace app

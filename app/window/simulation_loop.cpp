@@ -35,7 +35,32 @@ void SimulationLoop::rebuild() {
     std::lock_guard lock(targetMutex_);
     targets_ = initialTargets_;
   }
+  if (recorder_) {
+    // The session starts over, and so does its recording.
+    recorder_.reset();
+    recordError_.clear();
+    startRecorder();
+  }
   publish();
+}
+
+void SimulationLoop::startRecorder() {
+  recordHeader_.initialStateHash = world_->stateHash();
+  recorder_ = std::make_unique<exercises::RecordingWriter>(recordPath_, recordHeader_);
+  if (!recorder_->error().empty()) recordError_ = recorder_->error();
+}
+
+std::string SimulationLoop::record(const std::string& path, const exercises::RecordingHeader& header) {
+  recordPath_ = path;
+  recordHeader_ = header;
+  startRecorder();
+  return recordError_;
+}
+
+std::string SimulationLoop::finishRecording() {
+  if (!recorder_) return {};
+  if (recordError_.empty() && !recorder_->finish(world_->stateHash())) recordError_ = recorder_->error();
+  return recordError_;
 }
 
 void SimulationLoop::start() {
@@ -84,6 +109,9 @@ void SimulationLoop::stepOnce() {
   lastStepMs_ = 1e3 * seconds(Clock::now() - start);
   driver_->afterStep(*world_);
   report_->addStep(step, world_->breakEvents(), lastStepMs_);
+  if (recorder_ && recordError_.empty() &&
+      !recorder_->addStep(instrumentTargets(targets), [this] { return world_->stateHash(); }))
+    recordError_ = recorder_->error();
   {
     std::lock_guard lock(targetMutex_);
     holding_ = {driver_->holding(Hand::Left), driver_->holding(Hand::Right)};

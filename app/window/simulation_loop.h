@@ -16,6 +16,7 @@
 #include "app/run_report.h"
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
+#include "exercises/recording.h"
 
 namespace app {
 
@@ -48,6 +49,14 @@ class SimulationLoop {
   TargetPair initialTargets() const { return initialTargets_; }
   std::array<bool, 2> holding() const;
 
+  // Records the session into `path` from the first step on (call before start()); the header's
+  // initial state hash is filled in. A reset starts the recording over, as it does the report.
+  // Returns why the file cannot be written, or empty.
+  std::string record(const std::string& path, const exercises::RecordingHeader& header);
+  // Ends the recording (call after stop()); returns why writing failed, or empty.
+  std::string finishRecording();
+  std::int64_t recordedSteps() const { return recorder_ ? recorder_->stepCount() : 0; }
+
   // Copies the latest snapshot into `out` if a newer one was published since `out` was taken;
   // returns whether it did.
   bool latest(WorldSnapshot& out);
@@ -61,6 +70,7 @@ class SimulationLoop {
   void rebuild();
   void stepOnce();
   void publish();
+  void startRecorder();
 
   engine::Scene scene_;
   std::optional<double> stopAt_;
@@ -68,6 +78,10 @@ class SimulationLoop {
   std::unique_ptr<TargetDriver> driver_;
   std::unique_ptr<RunReport> report_;
   TargetPair initialTargets_;
+  std::string recordPath_;
+  exercises::RecordingHeader recordHeader_;
+  std::unique_ptr<exercises::RecordingWriter> recorder_;
+  std::string recordError_;  ///< the first write failure in the physics thread
 
   std::thread thread_;
   std::atomic<bool> running_{false};

@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <deque>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 #include "app/atomic_file.h"
@@ -227,6 +229,19 @@ WindowResult runWindowSession(const engine::Scene& scene, const CliOptions& opti
   const auto benchStart = last;
   double lastHistoryTime = -1;
 
+  if (result.status == kExitOk && !options.record.empty()) {
+    exercises::RecordingHeader header;
+    header.timeStep = scene.world.timeStep;
+    header.exercise = options.scene;
+    std::ifstream in(options.scene, std::ios::binary);
+    header.configText.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    header.overrides = options.overrides;
+    error = loop.record(options.record, header);
+    if (!error.empty()) {
+      err << "suturesim: --record: " << error << "\n";
+      result.status = kExitRunFailed;
+    }
+  }
   if (result.status == kExitOk) loop.start();
   while (result.status == kExitOk && !glfwWindowShouldClose(window)) {
     glfwPollEvents();
@@ -373,6 +388,15 @@ WindowResult runWindowSession(const engine::Scene& scene, const CliOptions& opti
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - benchStart).count();
   loop.stop();
+  if (!options.record.empty() && result.status == kExitOk) {
+    error = loop.finishRecording();
+    if (!error.empty()) {
+      err << "suturesim: --record: " << error << "\n";
+      result.status = kExitRunFailed;
+    } else {
+      out << "recording: " << options.record << " (" << loop.recordedSteps() << " steps)\n";
+    }
+  }
   loop.latest(snapshot);
   if (benchmark)
     out << "measure-fps: window " << fbWidth << "x" << fbHeight << ", " << frames << " frames in " << wall

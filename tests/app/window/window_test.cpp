@@ -30,12 +30,17 @@ TEST(window, OpensUnderXvfbDrawsThePanelTakesAScreenshotAndExits) {
   const testing_process::Result r = testing_process::run(
       "xvfb-run -a -s '-screen 0 1024x768x24' '" + std::string(SUTURESIM_BINARY) +
           "' run assets/scenes/pendulum.yaml --frames 12 --size 640x360 --screenshot '" + png.string() +
-          "' --report '" + report.string() + "'",
+          "' --report '" + report.string() + "' --record '" + (dir / "session.rec").string() + "'",
       dir);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_EQ(r.err.find("running headless"), std::string::npos) << "the window did not open: " << r.err;
   EXPECT_NE(r.out.find("frame 12)"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(report));
+  // The window's session is recorded and its recording replays with every hash matching.
+  EXPECT_NE(r.out.find("recording: "), std::string::npos) << r.out;
+  const testing_process::Result replay = testing_process::run(
+      "'" + std::string(SUTURESIM_BINARY) + "' replay '" + (dir / "session.rec").string() + "' --verify", dir);
+  EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
   const Image image = readPng(png.string());
   ASSERT_EQ(image.width, 640);
   ASSERT_EQ(image.height, 360);
