@@ -1,5 +1,6 @@
 #pragma once
-// suturesim validate SCENE|EXERCISE [--set ...]: check a scene file or an exercise config.
+// suturesim validate SCENE|EXERCISE|TRAJ [--set ...]: check a scene file, an exercise config or a
+// scripted trajectory.
 
 #include <ostream>
 #include <string>
@@ -13,7 +14,7 @@ namespace app {
 std::string resolveConfigPath(const std::string& argument);
 
 // An exercise config (a YAML file with a top-level `exercise` key) is checked with everything it
-// names; anything else is read as a scene. Prints every problem to err (file:line:column:
+// names, a trajectory (top-level `keyframes`) as one; anything else is read as a scene. Prints every problem to err (file:line:column:
 // message) and returns kExitBadInput, or prints "FILE: ok (...)" to out and returns kExitOk.
 int validateCommand(const CliOptions& options, std::ostream& out, std::ostream& err);
 

@@ -11,19 +11,22 @@
 
 namespace exercises {
 
-bool isExerciseConfig(const std::string& path) {
+ConfigKind configKindOf(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  if (!std::filesystem::is_regular_file(path, ec)) return ConfigKind::Scene;
   try {
     std::ifstream in(path, std::ios::binary);
     const YAML::Node root = YAML::Load(in);
-    if (!root.IsMap()) return false;
-    for (auto it = root.begin(); it != root.end(); ++it)
-      if (it->first.IsScalar() && it->first.Scalar() == "exercise") return true;
+    if (!root.IsMap()) return ConfigKind::Scene;
+    for (auto it = root.begin(); it != root.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      if (it->first.Scalar() == "exercise") return ConfigKind::Exercise;
+      if (it->first.Scalar() == "keyframes") return ConfigKind::Trajectory;
+    }
   } catch (const std::exception&) {
-    return false;
+    return ConfigKind::Scene;
   }
-  return false;
+  return ConfigKind::Scene;
 }
 
 std::string findShippedExercise(const std::string& name) {

@@ -14,9 +14,12 @@ inline const std::vector<std::string>& exerciseNames() {
   return names;
 }
 
-// True when the file is a YAML map with a top-level `exercise` key (an exercise config rather
-// than a scene). A file that cannot be read or parsed is not one (the scene loader reports it).
-bool isExerciseConfig(const std::string& path);
+// What a YAML file holds, from its top-level keys: `exercise` makes it an exercise config,
+// `keyframes` a scripted trajectory, anything else (or a file that cannot be read or parsed,
+// which the scene loader then reports) a scene.
+enum class ConfigKind { Scene, Exercise, Trajectory };
+ConfigKind configKindOf(const std::string& path);
+inline bool isExerciseConfig(const std::string& path) { return configKindOf(path) == ConfigKind::Exercise; }
 
 // The config of a shipped exercise: NAME -> exercises/NAME.yaml under $SUTURESIM_ASSETS, or
 // under assets/ in the working directory or one of its parents. Empty when there is none.

@@ -288,8 +288,15 @@ TEST_F(cli_binary, ValidateExerciseConfig) {
   EXPECT_EQ(r.err.rfind(bad + ":4:21: unknown eyelet 'middle'", 0), 0u) << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
-  // Scenes are still scenes.
+  // Scenes are still scenes; trajectories are checked as trajectories.
   EXPECT_EQ(run("validate assets/scenes/torsion.yaml").status, 0);
+  const Result traj = run("validate assets/trajectories/pendulum-lift.yaml");
+  EXPECT_EQ(traj.status, 0) << traj.err;
+  EXPECT_EQ(traj.out, "assets/trajectories/pendulum-lift.yaml: ok (trajectory: right_driver 4 keyframes, ends at 1.5 s)\n");
+  std::ofstream(dir_ / "bad-traj.yaml") << "keyframes:\n  - {time: x}\n";
+  const Result badTraj = run("validate '" + (dir_ / "bad-traj.yaml").string() + "'");
+  EXPECT_EQ(badTraj.status, 2);
+  EXPECT_NE(badTraj.err.find("bad-traj.yaml:2:12: keyframes[0].time must be a number"), std::string::npos) << badTraj.err;
   const Result runIt = run("run frs-dome-knot --headless");
   EXPECT_EQ(runIt.status, 2);
   EXPECT_NE(runIt.err.find("is an exercise config; exercises cannot run yet"), std::string::npos) << runIt.err;

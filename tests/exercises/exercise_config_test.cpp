@@ -14,6 +14,8 @@ TEST(ExerciseConfig, TellsConfigsFromScenes) {
   const test::TempDir dir;
   EXPECT_FALSE(isExerciseConfig(dir.write("broken.yaml", "exercise: [\n")));
   EXPECT_TRUE(isExerciseConfig(dir.write("other.yaml", "exercise: peg-transfer\n")));
+  EXPECT_EQ(configKindOf("assets/trajectories/pendulum-lift.yaml"), ConfigKind::Trajectory);
+  EXPECT_EQ(configKindOf("assets/scenes/capstan.yaml"), ConfigKind::Scene);
 }
 
 TEST(ExerciseConfig, ShippedNames) {
