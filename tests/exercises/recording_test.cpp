@@ -1,6 +1,7 @@
 #include "exercises/recording.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -18,7 +19,8 @@ class RecordingTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("suturesim_recording_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("suturesim_recording_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }

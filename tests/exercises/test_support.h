@@ -2,6 +2,7 @@
 // Shared by the exercise tests: temporary files and error checks.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -34,8 +35,9 @@ class TempDir {
  public:
   TempDir() {
     const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("suturesim_" + std::string(info->test_suite_name()) + "_" + info->name());
+    // The pid keeps concurrent runs of the suite (other build trees) apart.
+    path_ = std::filesystem::temp_directory_path() / ("suturesim_" + std::string(info->test_suite_name()) + "_" +
+                                                      info->name() + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
