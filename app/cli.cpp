@@ -50,14 +50,25 @@ std::string usageText() {
          "        summary and write the JSON report\n"
          "        With a display (DISPLAY set) and without --headless it opens the trainer's\n"
          "        window; the session's report is written when the window closes.\n"
-         "  validate SCENE [--set key=value ...]\n"
-         "        check the scene file; print every problem as file:line:column: message\n"
+         "  validate SCENE|EXERCISE|TRAJ [--set key=value ...]\n"
+         "        check a scene file, an exercise config (a YAML path, or a shipped exercise:\n"
+         "        frs-dome-knot) or a scripted trajectory; print every problem as\n"
+         "        file:line:column: message\n"
+         "  replay REC [--verify] [--report OUT.json]\n"
+         "        replay a recording (run --record) headless from its scene file; --verify fails\n"
+         "        unless every recorded state hash matches and the recording is intact\n"
          "\n"
          "options:\n"
          "  --set key=value   change a value of the scene file before it is read, e.g.\n"
          "                    --set thread.segments=80 or --set loads.0.force=[0,0,-15]\n"
          "  --duration S      simulated time [s], instead of the scene's duration\n"
          "  --report OUT.json write the run report (health, timings, breaks, final state)\n"
+         "  --script TRAJ.yaml  headless: drive the instruments by a scripted trajectory (until\n"
+         "                    the instruments exist, a closed left / right driver jaw holds the\n"
+         "                    thread's first / last node)\n"
+         "  --record OUT.rec  record the session (config text, time step, instrument targets of\n"
+         "                    every step, state hash every simulated second); headless or\n"
+         "                    the window (the session since the last reset)\n"
          "  --headless        no window, even with a display\n"
          "  --video OUT.mp4   record H.264 video (ffmpeg), one frame per 1/FPS of simulated time\n"
          "  --fps N           video frames per simulated second (default 30)\n"
@@ -93,13 +104,16 @@ CliParse parseCli(const std::vector<std::string>& args) {
     o.command = Command::Run;
   } else if (command == "validate") {
     o.command = Command::Validate;
+  } else if (command == "replay") {
+    o.command = Command::Replay;
   } else if (!command.empty() && command[0] == '-') {
     return fail("unknown option '" + command + "' (try 'suturesim --help')");
   } else {
-    return fail("unknown command '" + command + "' (commands: run, validate; try 'suturesim --help')");
+    return fail("unknown command '" + command + "' (commands: run, validate, replay; try 'suturesim --help')");
   }
 
   const bool run = o.command == Command::Run;
+  const bool replay = o.command == Command::Replay;
   bool onlyPositional = false;
   for (std::size_t i = 1; i < args.size(); ++i) {
     std::string arg = args[i];
@@ -127,10 +141,20 @@ CliParse parseCli(const std::vector<std::string>& args) {
     }
     static const char* const kRunOptions[] = {"--duration", "--report", "--headless", "--video", "--fps",
                                               "--size", "--screenshot", "--at", "--udp-port", "--frames",
-                                              "--measure-fps", "--cues"};
+                                              "--measure-fps", "--cues", "--record", "--script"};
     bool runOption = false;
     for (const char* name : kRunOptions) runOption |= arg == name;
-    if (!(arg == "--set" || (run && runOption))) {
+    if (replay) {
+      // replay REC [--headless] [--verify] [--report OUT.json]
+      if (arg == "--headless" || arg == "--verify") {
+        if (haveValue) return fail(arg + " takes no value");
+        (arg == "--verify" ? o.verify : o.headless) = true;
+        continue;
+      }
+      if (arg != "--report") return fail("replay: option '" + arg + "' is not for 'replay' (it takes --verify, --report, --headless)");
+    } else if (arg == "--verify") {
+      return fail(command + ": option '--verify' is only for 'replay'");
+    } else if (!(arg == "--set" || (run && runOption))) {
       if (runOption) return fail(command + ": option '" + arg + "' is only for 'run'");
       return fail(command + ": unknown option '" + arg + "' (try 'suturesim --help')");
     }
@@ -152,12 +176,12 @@ CliParse parseCli(const std::vector<std::string>& args) {
       if (!parseSeconds(value, d))
         return fail("--duration '" + value + "': expected a non-negative number of seconds");
       o.duration = d;
-    } else if (arg == "--report") {
-      if (value.empty()) return fail("--report: the path is empty");
-      o.report = value;
-    } else if (arg == "--video" || arg == "--screenshot" || arg == "--cues") {
+    } else if (arg == "--report" || arg == "--record") {
       if (value.empty()) return fail(arg + ": the path is empty");
-      (arg == "--video" ? o.video : arg == "--screenshot" ? o.screenshot : o.colorCues) = value;
+      (arg == "--report" ? o.report : o.record) = value;
+    } else if (arg == "--video" || arg == "--screenshot" || arg == "--cues" || arg == "--script") {
+      if (value.empty()) return fail(arg + ": the path is empty");
+      (arg == "--video" ? o.video : arg == "--screenshot" ? o.screenshot : arg == "--cues" ? o.colorCues : o.script) = value;
     } else if (arg == "--fps") {
       double f = 0;
       if (!parseSeconds(value, f) || !(f >= 1 && f <= 240))
@@ -180,6 +204,7 @@ CliParse parseCli(const std::vector<std::string>& args) {
       (arg == "--frames" ? o.frames : o.measureFpsFrames) = n;
     }
   }
+  if (o.scene.empty() && replay) return fail("replay: missing the REC argument (a .rec recording)");
   if (o.scene.empty()) return fail(command + ": missing the SCENE argument (a scene .yaml file)");
   if (o.screenshotAt && o.screenshot.empty()) return fail("--at needs --screenshot OUT.png");
   return CliParse{o, {}};
