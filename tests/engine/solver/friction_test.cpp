@@ -88,6 +88,18 @@ TEST(Capstan, SlipOnsetMatchesEulerEytelweinOverHalfATurn) {
   }
 }
 
+// A full turn, the loops a pitch apart: e^(0.1 2 pi) = 1.8745, e^(0.3 2 pi) = 6.5862. A long
+// run (2.5 s at 60 segments, about a minute): it is the case where the contact solve must hold
+// the most coupled load.
+TEST(Capstan, SlipOnsetMatchesEulerEytelweinOverAFullTurn) {
+  for (Real mu : {0.1, 0.3}) {
+    const Real expected = std::exp(mu * 2 * kPi);
+    const Real ratio = slipRatio(mu, 2, 1.2 * (expected - 1));
+    std::printf("capstan mu %.1f, 2 pi: slip at %.4f, e^(mu theta) %.4f\n", mu, ratio, expected);
+    EXPECT_NEAR(ratio, expected, 0.05 * expected) << "mu " << mu;
+  }
+}
+
 // Below the capstan ratio the thread sticks (under 0.1 mm in 1 s); above it, it slides.
 TEST(Capstan, SticksBelowAndSlidesAboveTheRatio) {
   const Real mu = 0.3, limit = std::exp(mu * kPi);
