@@ -14,6 +14,10 @@ add_library(suturesim_engine
   collision/segment_bvh.cpp
   collision/shape.cpp
   collision/triangle_mesh.cpp
+  topology/writhe.cpp
+  topology/knot_diagram.cpp
+  topology/knot_invariants.cpp
+  topology/knot_curves.cpp
 )
 target_include_directories(suturesim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suturesim_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)

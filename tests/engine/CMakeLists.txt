@@ -11,4 +11,7 @@ suturesim_test(engine_solver_test
 suturesim_test(engine_collision_test
   SOURCES collision/closest_point_test.cpp
   LIBS suturesim_engine)
+suturesim_test(engine_topology_test
+  SOURCES topology/writhe_test.cpp topology/knot_diagram_test.cpp topology/knot_invariants_test.cpp
+  LIBS suturesim_engine)
 add_subdirectory(scene)

@@ -1,0 +1,56 @@
+#pragma once
+// Analytic and constructed curves with known topology: test inputs for the topology module and
+// initial thread shapes (a loosely tied square knot through a ring, for instance).
+
+#include <vector>
+
+#include "engine/math/types.h"
+
+namespace engine {
+
+// Closed torus knot T(p, q) on the torus of radii R > r about z: ((R + r cos q t) cos p t,
+// (R + r cos q t) sin p t, -r sin q t): positive crossings for p, q > 0 (T(2, 3) is the right-handed
+// trefoil), T(2, -3) its mirror image.
+std::vector<Vec3> torusKnot(int p, int q, Real majorRadius, Real minorRadius, int samples);
+
+// Closed figure-eight knot ((2 + cos 2t) cos 3t, (2 + cos 2t) sin 3t, sin 4t) times `scale`.
+std::vector<Vec3> figureEightKnot(Real scale, int samples);
+
+// Open overhand knots (engine's overhandKnotCenterline, or its mirror image) tied one after the
+// other along +z, joined by straight pieces and with straight tails `tail` long: their closure at
+// infinity is the connected sum (two of opposite handedness: a square knot; the same: a granny).
+std::vector<Vec3> overhandKnotSequence(const std::vector<bool>& mirrored, Real size, Real clearance, Real tail);
+
+// One throw of a surgical knot: the two legs of the bight wrap `turns` times around each other
+// (1: a half knot, 2: a double throw), as a right- or left-handed helix (legs oriented away from
+// the bight).
+struct ThrowDef {
+  int turns = 1;
+  bool rightHanded = true;
+};
+
+// A thread through a ring, tied above it. The ring is a circle in the y-z plane whose top strand
+// runs through the bight at z = -postHeight; the throws are stacked from z = 0 up the z axis, and
+// the tails leave horizontally in opposite directions from the last throw.
+struct SurgicalKnotDef {
+  std::vector<ThrowDef> throws;
+  Real wrapRadius = 2.5e-4;   ///< distance of each leg's centreline from the knot axis [m]
+  Real pitch = 1.5e-3;        ///< rise of the wrap per turn [m]
+  Real throwGap = 1.0e-3;     ///< straight rise between two throws [m]
+  Real postHeight = 1.0e-3;   ///< from the ring's top strand to the first throw [m]
+  Real ringRadius = 5e-3;     ///< [m]
+  Real tail = 2e-2;           ///< length of each tail [m]
+  // A curl (a full loop of this radius, displaced sideways by `loopOffset` so that it does not
+  // touch itself) half way along the second tail; zero for none [m].
+  Real loopRadius = 0;
+  Real loopOffset = 5e-4;
+};
+
+struct SurgicalKnotCurves {
+  std::vector<Vec3> thread;  ///< open, from the first tail's end to the second's [m]
+  std::vector<Vec3> ring;    ///< closed, the first point not repeated [m]
+};
+
+SurgicalKnotCurves surgicalKnot(const SurgicalKnotDef& def);
+
+}  // namespace engine
