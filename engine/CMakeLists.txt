@@ -18,6 +18,8 @@ add_library(suturesim_engine
   topology/knot_diagram.cpp
   topology/knot_invariants.cpp
   topology/knot_curves.cpp
+  topology/surgical_knot.cpp
+  topology/thread_curve.cpp
 )
 target_include_directories(suturesim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suturesim_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)

@@ -13,5 +13,6 @@ suturesim_test(engine_collision_test
   LIBS suturesim_engine)
 suturesim_test(engine_topology_test
   SOURCES topology/writhe_test.cpp topology/knot_diagram_test.cpp topology/knot_invariants_test.cpp
+          topology/surgical_knot_test.cpp
   LIBS suturesim_engine)
 add_subdirectory(scene)
