@@ -37,7 +37,7 @@ struct SurgicalKnotDef {
   Real wrapRadius = 2.5e-4;   ///< distance of each leg's centreline from the knot axis [m]
   Real pitch = 1.5e-3;        ///< rise of the wrap per turn [m]
   Real throwGap = 2.0e-3;     ///< straight rise between two throws [m]
-  Real postHeight = 1.0e-3;   ///< from the ring's top strand to the first throw [m]
+  Real postHeight = 0.5e-3;   ///< from the ring's top strand to the first throw [m]
   Real ringRadius = 5e-3;     ///< [m]
   Real tail = 2e-2;           ///< length of each tail [m]
   // A curl (a full loop of this radius, displaced sideways by `loopOffset` so that it does not

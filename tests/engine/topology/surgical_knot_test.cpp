@@ -2,45 +2,159 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
+#include "engine/thread/initial_shape.h"
+#include "engine/thread/thread.h"
 #include "engine/topology/knot_curves.h"
+#include "engine/topology/thread_curve.h"
 #include "tests/engine/topology/topology_fixtures.h"
 
 namespace engine {
 namespace {
 
-void dump(const char* name, const SurgicalKnotReport& r) {
-  std::printf("%s: class %s, lk %.3f, bight %.4f, crossings %zu, stray %d, loops %zu, radius %.5f, arc %.5f, ring %.5f, air %d, det %lld sig %d\n",
-              name, surgicalKnotClassName(r.knotClass), r.ringLinking, r.bight, r.diagram.crossings.size(), r.strayCrossings,
-              r.loops.size(), r.knotRadius, r.knotArcLength, r.ringDistance, r.airKnot, static_cast<long long>(r.topology.determinant),
-              r.topology.signature);
-  for (const Throw& t : r.throws)
-    std::printf("  throw %s double %d turns %.3f crossings %d legs [%.4f %.4f] [%.4f %.4f]\n", t.handedness == Handedness::Right ? "R" : "L",
-                t.isDouble, t.turns, t.crossings, t.firstLeg[0], t.firstLeg[1], t.secondLeg[0], t.secondLeg[1]);
-  for (const ThreadLoop& l : r.loops) std::printf("  loop [%.4f %.4f] writhe %.3f\n", l.begin, l.end, l.writhe);
+constexpr Real kNoise = 2e-5;  // [m], a sixth of the thread radius
+
+struct Turned {
+  std::vector<Vec3> thread, ring;
+};
+
+// The generated knot turned and moved at random, its points shaken by noise.
+Turned turned(const SurgicalKnotCurves& c, std::mt19937& rng) {
+  const Quat q = test::randomRotation(rng);
+  const Vec3 shift(0.01, -0.02, 0.03);
+  return {test::transformed(c.thread, q, shift, kNoise, rng), test::transformed(c.ring, q, shift, 0, rng)};
 }
 
-TEST(SurgicalKnot, Explore) {
-  const std::vector<std::pair<const char*, std::vector<ThrowDef>>> cases{
-      {"half R", {{1, true}}}, {"half L", {{1, false}}}, {"double", {{2, true}}}, {"square", {{1, true}, {1, false}}},
-      {"granny", {{1, true}, {1, true}}}, {"surgeon", {{2, true}, {1, false}}}, {"square3", {{1, true}, {1, false}, {1, true}}}};
-  for (const auto& [name, throws] : cases) {
-    SurgicalKnotDef def;
-    def.throws = throws;
-    const SurgicalKnotCurves c = surgicalKnot(def);
-    dump(name, analyzeSurgicalKnot(c.thread, c.ring));
-    dump(name, analyzeSurgicalKnot(c.thread, {}));
+SurgicalKnotDef knot(std::vector<ThrowDef> throws) {
+  SurgicalKnotDef d;
+  d.throws = std::move(throws);
+  return d;
+}
+
+// Analyses the knot in several poses, with and without its ring, and checks the throws and class.
+void expectThrows(const SurgicalKnotDef& def, const std::vector<ThrowDef>& expected, SurgicalKnotClass cls, unsigned seed) {
+  std::mt19937 rng(seed);
+  const SurgicalKnotCurves c = surgicalKnot(def);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Turned t = turned(c, rng);
+    for (const bool withRing : {true, false}) {
+      const SurgicalKnotReport r = analyzeSurgicalKnot(t.thread, withRing ? t.ring : std::vector<Vec3>{});
+      SCOPED_TRACE(testing::Message() << "trial " << trial << (withRing ? " with ring" : " without ring"));
+      EXPECT_EQ(r.knotClass, cls) << surgicalKnotClassName(r.knotClass);
+      ASSERT_EQ(r.throws.size(), expected.size());
+      for (std::size_t k = 0; k < expected.size(); ++k) {
+        EXPECT_EQ(r.throws[k].handedness, expected[k].rightHanded ? Handedness::Right : Handedness::Left) << "throw " << k;
+        EXPECT_EQ(r.throws[k].isDouble, expected[k].turns == 2) << "throw " << k;
+        EXPECT_NEAR(r.throws[k].turns, expected[k].turns, 0.25) << "throw " << k;
+      }
+      EXPECT_TRUE(r.loops.empty());
+      EXPECT_EQ(r.strayCrossings, 0);
+      EXPECT_EQ(std::abs(r.ringLinkingNumber), withRing ? 1 : 0);
+      EXPECT_FALSE(r.airKnot);
+      // Off its ring a surgical knot is no knot: the throws are twists of the bight's two legs.
+      EXPECT_EQ(r.topology.determinant, 1);
+      EXPECT_EQ(r.topology.signature, 0);
+    }
   }
-  SurgicalKnotDef def;
-  def.throws = {{1, true}, {1, false}};
+}
+
+TEST(SurgicalKnot, HalfKnotsOfEachHand) {
+  expectThrows(knot({{1, true}}), {{1, true}}, SurgicalKnotClass::HalfKnot, 1);
+  expectThrows(knot({{1, false}}), {{1, false}}, SurgicalKnotClass::HalfKnot, 2);
+}
+
+TEST(SurgicalKnot, DoubleThrow) {
+  expectThrows(knot({{2, false}}), {{2, false}}, SurgicalKnotClass::DoubleThrow, 3);
+}
+
+TEST(SurgicalKnot, SquareAgainstGranny) {
+  expectThrows(knot({{1, true}, {1, false}}), {{1, true}, {1, false}}, SurgicalKnotClass::Square, 4);
+  expectThrows(knot({{1, false}, {1, false}}), {{1, false}, {1, false}}, SurgicalKnotClass::Granny, 5);
+  // Three alternating throws still make a square knot; a repeated hand anywhere makes a granny.
+  expectThrows(knot({{1, true}, {1, false}, {1, true}}), {{1, true}, {1, false}, {1, true}}, SurgicalKnotClass::Square, 6);
+  expectThrows(knot({{1, true}, {1, false}, {1, false}}), {{1, true}, {1, false}, {1, false}}, SurgicalKnotClass::Granny, 7);
+}
+
+TEST(SurgicalKnot, SurgeonsKnot) {
+  expectThrows(knot({{2, true}, {1, false}}), {{2, true}, {1, false}}, SurgicalKnotClass::Surgeons, 8);
+  expectThrows(knot({{2, false}, {1, true}, {1, false}}), {{2, false}, {1, true}, {1, false}}, SurgicalKnotClass::Surgeons, 9);
+}
+
+// A curl in a tail is a loop, found whichever view the diagram takes, and does not disturb the
+// throws.
+TEST(SurgicalKnot, AccidentalLoop) {
+  SurgicalKnotDef def = knot({{1, true}, {1, false}});
   def.loopRadius = 2e-3;
   const SurgicalKnotCurves c = surgicalKnot(def);
-  dump("loop", analyzeSurgicalKnot(c.thread, c.ring));
-  def.loopRadius = 0;
+  std::mt19937 rng(10);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Turned t = turned(c, rng);
+    const SurgicalKnotReport r = analyzeSurgicalKnot(t.thread, t.ring);
+    EXPECT_EQ(r.knotClass, SurgicalKnotClass::Square);
+    ASSERT_EQ(r.loops.size(), 1u);
+    EXPECT_GT(std::abs(r.loops[0].writhe), 0.6);
+    // The curl sits half way along the second tail.
+    const Real tailStart = polylineLength(c.thread) - def.tail - 2 * kPi * def.loopRadius;
+    EXPECT_GT(r.loops[0].begin, tailStart);
+  }
+}
+
+TEST(SurgicalKnot, AirKnotAndRingPassage) {
+  SurgicalKnotDef def = knot({{1, true}, {1, false}});
+  const SurgicalKnotCurves seated = surgicalKnot(def);
+  const SurgicalKnotReport a = analyzeSurgicalKnot(seated.thread, seated.ring);
+  EXPECT_FALSE(a.airKnot);
+  EXPECT_LT(a.ringDistance, def.postHeight);
   def.postHeight = 1e-2;
-  const SurgicalKnotCurves a = surgicalKnot(def);
-  dump("air", analyzeSurgicalKnot(a.thread, a.ring));
+  const SurgicalKnotCurves high = surgicalKnot(def);
+  const SurgicalKnotReport b = analyzeSurgicalKnot(high.thread, high.ring);
+  EXPECT_TRUE(b.airKnot);
+  EXPECT_EQ(b.knotClass, SurgicalKnotClass::Square);
+  EXPECT_GT(b.ringDistance, 0.8 * def.postHeight);
+  EXPECT_GT(b.centerRingDistance, b.ringDistance);
+  // The same knot beside a ring it does not pass through: unlinked, so no air knot either.
+  std::vector<Vec3> away;
+  for (const Vec3& x : high.ring) away.push_back(x + Vec3(0.05, 0, 0));
+  const SurgicalKnotReport c = analyzeSurgicalKnot(high.thread, away);
+  EXPECT_EQ(c.ringLinkingNumber, 0);
+  EXPECT_FALSE(c.airKnot);
+  EXPECT_EQ(c.knotClass, SurgicalKnotClass::Square);
+}
+
+// Tightness: the same throws wrapped closer and steeper give a smaller, shorter knot.
+TEST(SurgicalKnot, TightnessFollowsTheWrap) {
+  SurgicalKnotDef loose = knot({{1, true}, {1, false}});
+  loose.wrapRadius = 4e-4;
+  loose.pitch = 2.5e-3;
+  SurgicalKnotDef tight = loose;
+  tight.wrapRadius = 1.5e-4;
+  tight.pitch = 0.8e-3;
+  tight.throwGap = 1.2e-3;
+  const SurgicalKnotCurves l = surgicalKnot(loose), t = surgicalKnot(tight);
+  const SurgicalKnotReport rl = analyzeSurgicalKnot(l.thread, l.ring), rt = analyzeSurgicalKnot(t.thread, t.ring);
+  EXPECT_EQ(rl.knotClass, SurgicalKnotClass::Square);
+  EXPECT_EQ(rt.knotClass, SurgicalKnotClass::Square);
+  EXPECT_LT(rt.tightness, 0.6 * rl.tightness);
+  EXPECT_LT(rt.knotArcLength, 0.6 * rl.knotArcLength);
+  // The thread inside the throws is at least the helix length of their wraps.
+  const Real wrap = std::hypot(2 * kPi * tight.wrapRadius, tight.pitch);
+  EXPECT_GT(rt.knotArcLength, 2 * 2 * 0.5 * wrap);
+}
+
+// A simulated thread's centreline (nodes and Bezier samples) through the same analysis: the engine's
+// loose overhand knot is a trefoil and no surgical knot (its crossings do not wrap a bight).
+TEST(SurgicalKnot, ThreadCenterlineOfAnOverhandKnot) {
+  ThreadDef def;
+  def.length = 0.1;
+  def.segments = 60;
+  def.centerline = overhandKnotCenterline(Vec3::Zero(), 0.01, 0.1, 1e-3);
+  ASSERT_FALSE(def.centerline.empty());
+  ASSERT_EQ(validateThreadDef(def), "");
+  const Thread thread(def);
+  const std::vector<Vec3> line = threadCenterline(thread, 4);
+  EXPECT_EQ(line.size(), 4u * 60 + 1);
+  const SurgicalKnotReport r = analyzeSurgicalKnot(line, {});
+  EXPECT_EQ(r.topology.determinant, 3);
+  EXPECT_EQ(std::abs(r.topology.signature), 2);
 }
 
 }  // namespace
