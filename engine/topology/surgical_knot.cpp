@@ -190,6 +190,7 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
   const Real spacingGuess = typical > 0 ? typical : 4 * options.threadRadius;
   std::vector<std::vector<Vec3>> knotPieces;
   Real a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
+  std::vector<Range> wraps;  // the throws' half-turn widened ranges, which take in their whole wraps
   for (std::size_t k = 0; k < groups.size(); ++k) {
     const Range u = widened(k, spacingGuess), w = widened(k, 0.5 * spacingGuess);
     const Real lk = gaussLinkingIntegral(piece(thread, s, u.a0, u.a1), false, piece(thread, s, u.b0, u.b1), false);
@@ -208,6 +209,7 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     t.firstLeg[0] = w.a0, t.firstLeg[1] = w.a1, t.secondLeg[0] = w.b0, t.secondLeg[1] = w.b1;
     t.center = centroidAndRadius({legA, legB}).first;
     r.throws.push_back(t);
+    wraps.push_back(u);
     a0 = std::min(a0, w.a0), a1 = std::max(a1, w.a1), b0 = std::min(b0, w.b0), b1 = std::max(b1, w.b1);
   }
 
@@ -224,14 +226,15 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
   // Loops: the thread outside the throws, cut at them and at the bight, writhes about +-1 per curl
   // whichever way it is seen (writhe is the crossing number averaged over all views), while a
   // straight or planar-bent piece writhes 0. The loop lies where a piece's writhe builds up.
+  // A leg's own helix writhes too (1 - cos of its pitch angle per turn), so the pieces are cut at
+  // the throws' whole wraps.
   std::vector<Real> cuts{0, r.bight, length};
-  for (const Throw& t : r.throws) cuts.insert(cuts.end(), {t.firstLeg[0], t.firstLeg[1], t.secondLeg[0], t.secondLeg[1]});
+  for (const Range& u : wraps) cuts.insert(cuts.end(), {u.a0, u.a1, u.b0, u.b1});
   std::sort(cuts.begin(), cuts.end());
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     const Real p0 = cuts[k], p1 = cuts[k + 1];
     bool inThrow = false;
-    for (const Throw& t : r.throws)
-      inThrow |= (p0 >= t.firstLeg[0] && p1 <= t.firstLeg[1]) || (p0 >= t.secondLeg[0] && p1 <= t.secondLeg[1]);
+    for (const Range& u : wraps) inThrow |= (p0 >= u.a0 && p1 <= u.a1) || (p0 >= u.b0 && p1 <= u.b1);
     if (inThrow || p1 - p0 <= 0) continue;
     const std::vector<Vec3> q = piece(thread, s, p0, p1);
     // Writhe of each prefix of the piece, one segment at a time.
@@ -254,6 +257,9 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
       if (f <= 0.9) l.end = walked;
       if (f >= 0.1 && f <= 0.9) inside.push_back(q[j]);
     }
+    // The writhe of the tightest curl (radius r) builds up over most of its 2 pi r; a shorter
+    // build-up is a kink or noise, not a loop.
+    if (l.end - l.begin < 4 * options.threadRadius) continue;
     l.center = inside.empty() ? q[q.size() / 2] : centroidAndRadius({inside}).first;
     r.loops.push_back(l);
   }

@@ -120,6 +120,13 @@ TEST(SurgicalKnot, AirKnotAndRingPassage) {
   EXPECT_EQ(c.knotClass, SurgicalKnotClass::Square);
 }
 
+// The generated knot is a usable initial thread shape: its strands keep well clear of each other.
+TEST(SurgicalKnot, GeneratedKnotKeepsClearance) {
+  SurgicalKnotDef def = knot({{2, true}, {1, false}, {1, true}});
+  const SurgicalKnotCurves c = surgicalKnot(def);
+  EXPECT_GT(polylineSelfDistance(c.thread, kPi * def.wrapRadius * 1.1), 1.6 * def.wrapRadius);
+}
+
 // Tightness: the same throws wrapped closer and steeper give a smaller, shorter knot.
 TEST(SurgicalKnot, TightnessFollowsTheWrap) {
   SurgicalKnotDef loose = knot({{1, true}, {1, false}});
