@@ -52,65 +52,82 @@ std::vector<Vec3> overhandKnotSequence(const std::vector<bool>& mirrored, Real s
 }
 
 SurgicalKnotCurves surgicalKnot(const SurgicalKnotDef& def) {
+  // Throw k is a two-strand twist along a horizontal axis (x) at height z_k: the strand that comes
+  // up at its left end winds to its right end and leaves upwards there, the other the opposite way,
+  // 3 half-twists for a half knot and 5 for a double throw (Conway's rational tangles 3 and 5). The
+  // bight joins the two lower ends of the first throw, the closure at infinity the two upper ends
+  // of the last: a half knot off its ring is an overhand knot (numerator closure of tangle 3: a
+  // trefoil), a square knot 3_1 # 3_1*, a granny 3_1 # 3_1.
   SurgicalKnotCurves c;
   const Real rho = def.wrapRadius;
-  // The leg that rises from the bight as the second leg, z upwards: angle theta(z) of the first
-  // leg, the second opposite it.
-  struct Sample {
-    Real z, theta;
+  const int perTurn = 48, connectorSamples = 12, tailSamples = 24, bightSamples = 32, legSamples = 8;
+  std::vector<Vec3> first, second;  // from the bight outwards: the strand starting at the left, at the right
+  std::vector<Vec3>* left = &first;
+  std::vector<Vec3>* right = &second;
+  const auto connect = [&](std::vector<Vec3>& strand, const Vec3& to) {
+    const Vec3 from = strand.back();
+    for (int i = 1; i < connectorSamples; ++i) strand.push_back(from + (to - from) * i / connectorSamples);
   };
-  std::vector<Sample> rise;
-  const int perTurn = 48, gapSamples = 8;
-  Real z = 0, theta = 0;
-  rise.push_back({z, theta});
+  Real z = rho;
+  Real halfWidth0 = 0;
   for (std::size_t k = 0; k < def.throws.size(); ++k) {
-    if (k > 0)
-      for (int i = 1; i <= gapSamples; ++i) rise.push_back({z + def.throwGap * i / gapSamples, theta});
-    if (k > 0) z += def.throwGap;
     const ThrowDef& t = def.throws[k];
-    const int n = perTurn * t.turns;
-    const Real sense = t.rightHanded ? 1 : -1;
-    for (int i = 1; i <= n; ++i) rise.push_back({z + def.pitch * t.turns * i / n, theta + sense * 2 * kPi * t.turns * i / n});
-    z += def.pitch * t.turns;
-    theta += sense * 2 * kPi * t.turns;
+    const Real turns = t.turns + 0.5, halfWidth = 0.5 * turns * def.pitch, sense = t.rightHanded ? 1 : -1;
+    if (k == 0) {
+      halfWidth0 = halfWidth;
+    } else {
+      connect(*left, Vec3(-halfWidth, 0, z - rho));
+      connect(*right, Vec3(halfWidth, 0, z - rho));
+    }
+    const int n = static_cast<int>(std::ceil(perTurn * turns));
+    std::vector<Vec3> fromLeft, fromRight;
+    for (int i = 0; i <= n; ++i) {
+      const Real u = Real(i) / n, x = -halfWidth + 2 * halfWidth * u, phi = -0.5 * kPi + sense * 2 * kPi * turns * u;
+      fromLeft.emplace_back(x, rho * std::cos(phi), z + rho * std::sin(phi));
+      fromRight.emplace_back(x, -rho * std::cos(phi), z - rho * std::sin(phi));
+    }
+    left->insert(left->end(), fromLeft.begin(), fromLeft.end());
+    right->insert(right->end(), fromRight.rbegin(), fromRight.rend());
+    std::swap(left, right);  // each strand leaves at the other end
+    z += 2 * rho + def.throwGap;
   }
-  const auto leg = [&](const Sample& s, Real side) { return Vec3(side * rho * std::cos(s.theta), side * rho * std::sin(s.theta), s.z); };
-  const Vec3 outA(std::cos(theta), std::sin(theta), 0);
-  const int tailSamples = 24, legSamples = 12, bightSamples = 24;
-  // First tail, inwards to the top of the first leg.
-  for (int i = tailSamples; i > 0; --i) c.thread.push_back(leg(rise.back(), 1) + def.tail * i / tailSamples * outA);
-  // First leg down through the throws, then down to the ring.
-  for (auto it = rise.rbegin(); it != rise.rend(); ++it) c.thread.push_back(leg(*it, 1));
-  for (int i = 1; i <= legSamples; ++i) c.thread.emplace_back(rho, 0, -def.postHeight * i / legSamples);
-  // The bight: half a circle under the ring's top strand.
+  // Tails: up and outwards from the last throw's ends, a curl half way along the one on the right.
+  const auto addTail = [&](std::vector<Vec3>& strand, bool curl) {
+    const Vec3 start = strand.back();
+    const Vec3 out = Vec3(start.x() > 0 ? 1 : -1, 0, 1).normalized(), up = Vec3(start.x() > 0 ? -1 : 1, 0, 1).normalized();
+    // The curl is a prolate cycloid (advance q / 2 per radian against radius q): one loop that
+    // crosses its own path once, its two passages shifted sideways apart.
+    const Real half = 0.5 * def.tail, q = curl ? def.loopRadius : 0, adv = 0.5 * q;
+    bool curled = q <= 0;
+    for (int i = 1; i <= tailSamples; ++i) {
+      const Real s = def.tail * i / tailSamples;
+      if (!curled && s >= half - adv * kPi) {
+        const int loopSamples = 64;
+        for (int j = 0; j <= loopSamples; ++j) {
+          const Real a = kPi * (2.0 * j / loopSamples - 1);
+          strand.push_back(start + out * (half + adv * a - q * std::sin(a)) + up * q * (1 + std::cos(a)) +
+                           Vec3::UnitY() * def.loopOffset * std::sin(a));
+        }
+        curled = true;
+      }
+      if (q > 0 && std::abs(s - half) <= adv * kPi) continue;
+      strand.push_back(start + out * s);
+    }
+  };
+  addTail(first, first.back().x() > 0);
+  addTail(second, second.back().x() > 0);
+  // The thread: the first strand inwards, the bight under the ring's top strand, the second outwards.
+  c.thread.assign(first.rbegin(), first.rend());
+  const Real w = halfWidth0, h = def.postHeight;
+  for (int i = 1; i <= legSamples; ++i) c.thread.emplace_back(-w, 0, -h * i / legSamples);
   for (int i = 1; i < bightSamples; ++i) {
     const Real a = kPi * i / bightSamples;
-    c.thread.emplace_back(rho * std::cos(a), 0, -def.postHeight - rho * std::sin(a));
+    c.thread.emplace_back(-w * std::cos(a), 0, -h - w * std::sin(a));
   }
-  for (int i = 0; i < legSamples; ++i) c.thread.emplace_back(-rho, 0, -def.postHeight * (1 - Real(i) / legSamples));
-  // Second leg up through the throws and out along the second tail, with an optional curl.
-  for (const Sample& s : rise) c.thread.push_back(leg(s, -1));
-  const Vec3 start = c.thread.back(), side = Vec3::UnitZ().cross(-outA);
-  // The curl is a prolate cycloid (advance c = q / 2 per radian against radius q): one loop that
-  // crosses its own path once, its two passages shifted sideways apart.
-  const Real half = 0.5 * def.tail, q = def.loopRadius, adv = 0.5 * q;
-  const int loopSamples = 64;
-  bool curled = q <= 0;
-  for (int i = 1; i <= tailSamples; ++i) {
-    const Real s = def.tail * i / tailSamples;
-    if (!curled && s >= half - adv * kPi) {
-      for (int j = 0; j <= loopSamples; ++j) {
-        const Real a = kPi * (2.0 * j / loopSamples - 1);
-        c.thread.push_back(start - outA * (half + adv * a - q * std::sin(a)) + Vec3::UnitZ() * q * (1 + std::cos(a)) +
-                           side * def.loopOffset * std::sin(a));
-      }
-      curled = true;
-    }
-    if (q > 0 && std::abs(s - half) <= adv * kPi) continue;
-    c.thread.push_back(start - outA * s);
-  }
+  for (int i = 0; i < legSamples; ++i) c.thread.emplace_back(w, 0, -h * (1 - Real(i) / legSamples));
+  c.thread.insert(c.thread.end(), second.begin(), second.end());
   const int ringSamples = 96;
-  const Vec3 ringCenter(0, 0, -def.postHeight - def.ringRadius);
+  const Vec3 ringCenter(0, 0, -h - def.ringRadius);
   for (int k = 0; k < ringSamples; ++k) {
     const Real a = 2 * kPi * k / ringSamples;
     c.ring.push_back(ringCenter + def.ringRadius * Vec3(0, std::sin(a), std::cos(a)));

@@ -21,27 +21,28 @@ std::vector<Vec3> figureEightKnot(Real scale, int samples);
 // infinity is the connected sum (two of opposite handedness: a square knot; the same: a granny).
 std::vector<Vec3> overhandKnotSequence(const std::vector<bool>& mirrored, Real size, Real clearance, Real tail);
 
-// One throw of a surgical knot: the two legs of the bight wrap `turns` times around each other
-// (1: a half knot, 2: a double throw), as a right- or left-handed helix (legs oriented away from
-// the bight).
+// One throw of a surgical knot: the two strands twist around each other along the throw, 3 half
+// twists for a half knot (turns = 1) and 5 for a double throw (turns = 2), as a right- or
+// left-handed helix. A right-handed half knot off its ring is a right-handed overhand knot.
 struct ThrowDef {
   int turns = 1;
   bool rightHanded = true;
 };
 
 // A thread through a ring, tied above it. The ring is a circle in the y-z plane whose top strand
-// runs through the bight at z = -postHeight; the throws are stacked from z = 0 up the z axis, and
-// the tails leave horizontally in opposite directions from the last throw.
+// runs through the bight at z = -postHeight; the throws lie along x, stacked up the z axis, each
+// strand leaving a throw at the end opposite to where it came in; the tails leave upwards and
+// outwards from the last throw.
 struct SurgicalKnotDef {
   std::vector<ThrowDef> throws;
-  Real wrapRadius = 2.5e-4;   ///< distance of each leg's centreline from the knot axis [m]
-  Real pitch = 1.5e-3;        ///< rise of the wrap per turn [m]
-  Real throwGap = 2.0e-3;     ///< straight rise between two throws [m]
+  Real wrapRadius = 2.5e-4;   ///< distance of each strand's centreline from the throw's axis [m]
+  Real pitch = 1.5e-3;        ///< advance of the twist along its axis per turn [m]
+  Real throwGap = 2.0e-3;     ///< rise from the top of one throw to the bottom of the next [m]
   Real postHeight = 0.5e-3;   ///< from the ring's top strand to the first throw [m]
   Real ringRadius = 5e-3;     ///< [m]
   Real tail = 2e-2;           ///< length of each tail [m]
   // A curl (a full loop of this radius, displaced sideways by `loopOffset` so that it does not
-  // touch itself) half way along the second tail; zero for none [m].
+  // touch itself) half way along the tail on the +x side; zero for none [m].
   Real loopRadius = 0;
   Real loopOffset = 5e-4;
 };

@@ -140,22 +140,25 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     }
   }
 
-  // Leg crossings, from the bight outwards.
+  // Leg crossings in order outwards along the first leg. Within a throw the two strands run side by
+  // side the same way along the thread (one came in at each end), so going outwards along the
+  // first leg its partner moves inwards along the second; from one throw to the next both move
+  // outwards. A throw is thus a run of crossings whose partners move inwards, all of one sign.
   std::vector<SelfCrossing> legs;
   for (const SelfCrossing& c : crossings)
     if (c.s1 < r.bight && r.bight < c.s2) legs.push_back(c);
-  const auto height = [&](const SelfCrossing& c) { return (r.bight - c.s1) + (c.s2 - r.bight); };
-  std::stable_sort(legs.begin(), legs.end(), [&](const SelfCrossing& a, const SelfCrossing& b) { return height(a) < height(b); });
-  std::vector<Real> spacing;
-  for (std::size_t k = 0; k + 1 < legs.size(); ++k)
-    spacing.push_back(std::max(std::abs(legs[k + 1].s1 - legs[k].s1), std::abs(legs[k + 1].s2 - legs[k].s2)));
-  const Real typical = spacing.empty() ? 0 : median(spacing);
+  std::stable_sort(legs.begin(), legs.end(), [](const SelfCrossing& a, const SelfCrossing& b) { return a.s1 > b.s1; });
   std::vector<std::vector<SelfCrossing>> groups;
+  std::vector<Real> spacing;  // along the first leg between crossings of one throw: half a turn
   for (std::size_t k = 0; k < legs.size(); ++k) {
-    const bool split = k == 0 || legs[k].sign != legs[k - 1].sign || spacing[k - 1] > options.throwGapFactor * typical;
-    if (split) groups.emplace_back();
+    const bool split = k == 0 || legs[k].sign != legs[k - 1].sign || legs[k].s2 > legs[k - 1].s2;
+    if (split)
+      groups.emplace_back();
+    else
+      spacing.push_back(legs[k - 1].s1 - legs[k].s1);
     groups.back().push_back(legs[k]);
   }
+  const Real typical = spacing.empty() ? 0 : median(spacing);
 
   // Each group's leg ranges, widened by `amount` but not past half way to the next group, the bight
   // or the ends.
@@ -182,6 +185,9 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
       w.a1 = std::min(w.a1, 0.5 * (ranges[k].a1 + ranges[k - 1].a0));
       w.b0 = std::max(w.b0, 0.5 * (ranges[k].b0 + ranges[k - 1].b1));
     }
+    // Throws that overlap along a leg (not stacked): no clipping there.
+    if (w.a0 > ranges[k].a0 || w.a1 < ranges[k].a1) w.a0 = std::min(w.a0, ranges[k].a0), w.a1 = std::max(w.a1, ranges[k].a1);
+    if (w.b0 > ranges[k].b0 || w.b1 < ranges[k].b1) w.b0 = std::min(w.b0, ranges[k].b0), w.b1 = std::max(w.b1, ranges[k].b1);
     return w;
   };
   // Consecutive crossings of a wrap are half a turn apart: the turns are counted over the crossings
@@ -195,14 +201,14 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     const Range u = widened(k, spacingGuess), w = widened(k, 0.5 * spacingGuess);
     const Real lk = gaussLinkingIntegral(piece(thread, s, u.a0, u.a1), false, piece(thread, s, u.b0, u.b1), false);
     const std::vector<Vec3> legA = piece(thread, s, w.a0, w.a1), legB = piece(thread, s, w.b0, w.b1);
-    // Along the thread the first leg runs towards the bight and the second away from it, so a
-    // right-handed wrap (positive linking with both legs pointing away) integrates negative.
-    if (std::abs(lk) < 0.5) {
+    // Both strands of a throw run the same way along the thread: a right-handed twist links
+    // positively. Legs crossed once (half a twist) are no throw.
+    if (std::abs(lk) < options.minThrowTurns) {
       r.strayCrossings += static_cast<int>(groups[k].size());
       continue;
     }
     Throw t;
-    t.handedness = lk < 0 ? Handedness::Right : Handedness::Left;
+    t.handedness = lk > 0 ? Handedness::Right : Handedness::Left;
     t.turns = std::abs(lk);
     t.isDouble = t.turns >= options.doubleThrowTurns;
     t.crossings = static_cast<int>(groups[k].size());

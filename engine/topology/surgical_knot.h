@@ -3,13 +3,14 @@
 // whether each is a double throw, the knot's class (half knot, square, granny, surgeon's), loops
 // the thread makes by accident, the knot's tightness and its seat on the ring (an air knot).
 //
-// A surgical knot is tied with the two legs of a bight (the thread through the tissue or ring): a
-// throw is a stretch where the legs wrap around each other, a half knot one turn, a double throw two.
-// The legs are the thread on either side of the bight; a throw shows in a diagram as crossings
-// between them (two per turn), all of one sign. Throws are told apart where that sign changes
-// (square knots) or where the legs run side by side uncrossed for longer than the crossings within
-// a throw are apart (granny knots; a double throw has no such gap). The number of turns comes from
-// the Gauss linking integral of the two leg pieces, which does not depend on the view.
+// A surgical knot is tied with the two strands of a bight (the thread through the tissue or ring).
+// A throw is a two-strand twist: each strand comes in at one end and leaves at the other, so the
+// strands run the same way along the thread there, and twist 3 half-turns for a half knot (Conway's
+// rational tangle 3; off its ring it is an overhand knot, a trefoil) or 5 for a double throw. In a
+// diagram a throw shows as a run of crossings between the legs, all of one sign, in which going
+// outwards along one leg the partner crossing moves inwards along the other; from one throw to the
+// next both move outwards. The twist (turns, handedness) comes from the Gauss linking integral of
+// the throw's two pieces of thread, which does not depend on the view.
 
 #include <vector>
 
@@ -17,14 +18,14 @@
 
 namespace engine {
 
-// Handedness of the legs' wrap, both legs oriented away from the bight: a right-handed helix
-// (Z twist) or a left-handed one (S twist).
+// Handedness of a throw's twist, a right-handed double helix (Z twist, positive crossings: a
+// right-handed half knot off its ring is a right-handed trefoil) or a left-handed one (S twist).
 enum class Handedness { Left, Right };
 
 struct Throw {
   Handedness handedness = Handedness::Right;
   bool isDouble = false;
-  Real turns = 0;     ///< how many times the legs wind around each other here (Gauss integral)
+  Real turns = 0;     ///< |Gauss linking integral| of its two strands: ~1.5 half knot, ~2.5 double
   int crossings = 0;  ///< crossings between the legs in the diagram
   Real firstLeg[2] = {0, 0};   ///< arc-length range on the leg before the bight [m]
   Real secondLeg[2] = {0, 0};  ///< arc-length range on the leg after it [m]
@@ -51,10 +52,8 @@ struct ThreadLoop {
 
 struct SurgicalKnotOptions {
   Real threadRadius = 1.25e-4;   ///< [m] (vicryl 3-0)
-  Real doubleThrowTurns = 1.5;   ///< a throw winding at least this many turns is a double throw
-  // Consecutive leg crossings of one sign farther apart along the legs than this times the median
-  // spacing of leg crossings start a new throw.
-  Real throwGapFactor = 1.75;
+  Real minThrowTurns = 0.9;      ///< fewer turns: legs lying across each other, no throw
+  Real doubleThrowTurns = 2.0;   ///< a throw winding at least this many turns is a double throw
   // A piece of thread outside the throws that writhes at least this much holds a loop.
   Real loopWrithe = 0.5;
   // An air knot: the knot's nearest point is farther from the ring than this; 0 for 10 thread
@@ -66,7 +65,7 @@ struct SurgicalKnotReport {
   std::vector<Throw> throws;  ///< from the bight outwards: the order they were tied
   SurgicalKnotClass knotClass = SurgicalKnotClass::None;
   std::vector<ThreadLoop> loops;
-  int strayCrossings = 0;  ///< leg crossings that wind less than half a turn (tails lying across)
+  int strayCrossings = 0;  ///< leg crossings in runs that wind less than minThrowTurns
   KnotInvariants topology;  ///< of the thread closed at infinity
   KnotDiagram diagram;      ///< the diagram of the closed thread everything was read from
 
