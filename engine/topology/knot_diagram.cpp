@@ -156,35 +156,27 @@ KnotDiagram projectGeneric(const std::vector<Vec3>& closed) {
   // the same knot), turned by an irrational offset away from the coordinate axes and planes that
   // symmetric test curves and straight tails favour.
   constexpr int kViews = 40;
+  // A crossing at a grazing angle (below ~3 degrees) is near-degenerate: a small turn of the view
+  // or of the curve adds or removes a pair there. The over/under gap is no criterion: it is at
+  // least the 3D distance of the two strands, which no view improves.
+  constexpr Real kMinSin = 0.05;
   const Real golden = kPi * (3 - std::sqrt(Real(5)));
-  std::vector<KnotDiagram> diagrams;
-  Real bestGap = 0;
+  KnotDiagram best;
+  bool haveClean = false;
   for (int k = 0; k < kViews; ++k) {
     const Real z = 1 - (k + 0.5) / kViews, r = std::sqrt(1 - z * z), phi = golden * k + 0.3183;
-    diagrams.push_back(projectCurve(closed, Vec3(r * std::cos(phi), r * std::sin(phi), z)));
-    if (!diagrams.back().crossings.empty()) bestGap = std::max(bestGap, diagrams.back().minDepthGap);
+    KnotDiagram d = projectCurve(closed, Vec3(r * std::cos(phi), r * std::sin(phi), z));
+    const bool clean = d.minSinAngle >= kMinSin;
+    const bool better = k == 0 || (clean && !haveClean) ||
+                        (clean == haveClean && (clean ? d.crossings.size() < best.crossings.size() ||
+                                                            (d.crossings.size() == best.crossings.size() && d.minSinAngle > best.minSinAngle)
+                                                      : d.minSinAngle > best.minSinAngle));
+    if (better) {
+      best = std::move(d);
+      haveClean = clean;
+    }
   }
-  // Near-degenerate: a crossing at a grazing angle (below ~3 degrees) or with an over/under gap far
-  // below the best view's (the strands nearly touch there in this view only).
-  const auto clean = [&](const KnotDiagram& d) {
-    return d.crossings.empty() || (d.minSinAngle >= 0.05 && d.minDepthGap >= 0.1 * bestGap);
-  };
-  const auto margin = [&](const KnotDiagram& d) {
-    return d.crossings.empty() ? Real(1) : std::min(d.minSinAngle / 0.05, d.minDepthGap / std::max(0.1 * bestGap, Real(1e-300)));
-  };
-  int best = -1;
-  for (int k = 0; k < kViews; ++k) {
-    if (!clean(diagrams[k])) continue;
-    if (best < 0 || diagrams[k].crossings.size() < diagrams[best].crossings.size() ||
-        (diagrams[k].crossings.size() == diagrams[best].crossings.size() && margin(diagrams[k]) > margin(diagrams[best])))
-      best = k;
-  }
-  if (best < 0) {
-    best = 0;
-    for (int k = 1; k < kViews; ++k)
-      if (margin(diagrams[k]) > margin(diagrams[best])) best = k;
-  }
-  return diagrams[best];
+  return best;
 }
 
 }  // namespace engine

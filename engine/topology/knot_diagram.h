@@ -59,8 +59,8 @@ struct KnotDiagram {
 KnotDiagram projectCurve(const std::vector<Vec3>& closed, const Vec3& view);
 
 // The diagram from a generic view: of a fixed, deterministic set of directions spread over a
-// hemisphere, those whose crossings are all clearly transversal and clearly over/under (no
-// near-degenerate crossing) and, among them, the one with the fewest crossings.
+// hemisphere, those whose crossings are all clearly transversal (no grazing, near-degenerate
+// crossing) and, among them, the one with the fewest crossings (the most transversal if none is).
 KnotDiagram projectGeneric(const std::vector<Vec3>& closed);
 
 }  // namespace engine

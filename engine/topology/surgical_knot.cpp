@@ -100,7 +100,26 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     if (c.overSegment >= closed.curveSegments || c.underSegment >= closed.curveSegments) continue;
     const auto arc = [&](int seg, Real t) { return s[seg] + t * (s[seg + 1] - s[seg]); };
     const Real a = arc(c.overSegment, c.overT), b = arc(c.underSegment, c.underT);
+    // A thread cannot loop back on itself within less than the circumference of its own section:
+    // such crossings are kinks in the polyline (sampling, noise), not structure.
+    if (std::abs(a - b) < 2 * kPi * options.threadRadius) continue;
     crossings.push_back(SelfCrossing{std::min(a, b), std::max(a, b), c.sign, c.point});
+  }
+
+  // Reidemeister II pairs: two crossings of opposite sign between the same two short stretches of
+  // thread (a polyline wiggle where two strands pass at a shallow angle) cancel.
+  {
+    const Real near = 2 * kPi * options.threadRadius;
+    std::vector<bool> gone(crossings.size(), false);
+    for (std::size_t i = 0; i < crossings.size(); ++i)
+      for (std::size_t j = i + 1; j < crossings.size() && !gone[i]; ++j)
+        if (!gone[j] && crossings[i].sign != crossings[j].sign && std::abs(crossings[i].s1 - crossings[j].s1) < near &&
+            std::abs(crossings[i].s2 - crossings[j].s2) < near)
+          gone[i] = gone[j] = true;
+    std::vector<SelfCrossing> kept;
+    for (std::size_t i = 0; i < crossings.size(); ++i)
+      if (!gone[i]) kept.push_back(crossings[i]);
+    crossings = std::move(kept);
   }
 
   // The bight: where the thread passes through the ring, i.e. where the Gauss integral of the

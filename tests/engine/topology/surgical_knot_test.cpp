@@ -92,6 +92,21 @@ TEST(SurgicalKnot, SurgeonsKnot) {
   expectThrows(knot({{2, false}, {1, true}, {1, false}}), SurgicalKnotClass::Surgeons, 9);
 }
 
+// Throws pulled tight and stacked close: wraps 0.32 mm across a 0.25 mm thread, 1 mm pitch, 0.3 mm
+// between throws.
+TEST(SurgicalKnot, TightlyStackedThrows) {
+  const auto tight = [](std::vector<ThrowDef> throws) {
+    SurgicalKnotDef d = knot(std::move(throws));
+    d.wrapRadius = 1.6e-4;
+    d.pitch = 1.0e-3;
+    d.throwGap = 0.3e-3;
+    return d;
+  };
+  expectThrows(tight({{1, true}, {1, false}}), SurgicalKnotClass::Square, 11);
+  expectThrows(tight({{1, true}, {1, true}}), SurgicalKnotClass::Granny, 12);
+  expectThrows(tight({{2, false}, {1, true}, {1, false}}), SurgicalKnotClass::Surgeons, 13);
+}
+
 // A curl in a tail is a loop, found whichever view the diagram takes, and does not disturb the
 // throws.
 TEST(SurgicalKnot, AccidentalLoop) {
