@@ -17,11 +17,12 @@ struct Turned {
   std::vector<Vec3> thread, ring;
 };
 
-// The generated knot turned and moved at random, its points shaken by noise.
-Turned turned(const SurgicalKnotCurves& c, std::mt19937& rng) {
+// The generated knot turned and moved at random, its points shaken by noise (below the sample
+// spacing: noise larger than that ties the polyline into knots of its own).
+Turned turned(const SurgicalKnotCurves& c, std::mt19937& rng, Real noise = kNoise) {
   const Quat q = test::randomRotation(rng);
   const Vec3 shift(0.01, -0.02, 0.03);
-  return {test::transformed(c.thread, q, shift, kNoise, rng), test::transformed(c.ring, q, shift, 0, rng)};
+  return {test::transformed(c.thread, q, shift, noise, rng), test::transformed(c.ring, q, shift, 0, rng)};
 }
 
 SurgicalKnotDef knot(std::vector<ThrowDef> throws) {
@@ -43,12 +44,12 @@ std::pair<std::int64_t, int> expectedTopology(const std::vector<ThrowDef>& throw
 }
 
 // Analyses the knot in several poses, with and without its ring, and checks the throws and class.
-void expectThrows(const SurgicalKnotDef& def, SurgicalKnotClass cls, unsigned seed) {
+void expectThrows(const SurgicalKnotDef& def, SurgicalKnotClass cls, unsigned seed, Real noise = kNoise) {
   std::mt19937 rng(seed);
   const SurgicalKnotCurves c = surgicalKnot(def);
   const std::vector<ThrowDef>& expected = def.throws;
   for (int trial = 0; trial < 4; ++trial) {
-    const Turned t = turned(c, rng);
+    const Turned t = turned(c, rng, noise);
     for (const bool withRing : {true, false}) {
       const SurgicalKnotReport r = analyzeSurgicalKnot(t.thread, withRing ? t.ring : std::vector<Vec3>{});
       SCOPED_TRACE(testing::Message() << "trial " << trial << (withRing ? " with ring" : " without ring"));
@@ -102,9 +103,9 @@ TEST(SurgicalKnot, TightlyStackedThrows) {
     d.throwGap = 0.3e-3;
     return d;
   };
-  expectThrows(tight({{1, true}, {1, false}}), SurgicalKnotClass::Square, 11);
-  expectThrows(tight({{1, true}, {1, true}}), SurgicalKnotClass::Granny, 12);
-  expectThrows(tight({{2, false}, {1, true}, {1, false}}), SurgicalKnotClass::Surgeons, 13);
+  expectThrows(tight({{1, true}, {1, false}}), SurgicalKnotClass::Square, 11, 0.5 * kNoise);
+  expectThrows(tight({{1, true}, {1, true}}), SurgicalKnotClass::Granny, 12, 0.5 * kNoise);
+  expectThrows(tight({{2, false}, {1, true}, {1, false}}), SurgicalKnotClass::Surgeons, 13, 0.5 * kNoise);
 }
 
 // A curl in a tail is a loop, found whichever view the diagram takes, and does not disturb the
