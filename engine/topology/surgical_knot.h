@@ -77,7 +77,7 @@ struct SurgicalKnotReport {
   Real knotArcLength = 0;      ///< thread length inside the throws [m]
   Real knotRadius = 0;         ///< largest distance of that thread from its centroid [m]
   Vec3 knotCenter = Vec3::Zero();
-  Real tightness = 0;          ///< knotRadius / threadRadius: about 2 for a tight half knot
+  Real tightness = 0;          ///< knotRadius / threadRadius: smaller is tighter
   Real ringDistance = 0;       ///< nearest distance from the knot's thread to the ring [m]
   Real centerRingDistance = 0; ///< from the knot's centroid to the ring [m]
   bool airKnot = false;        ///< through the ring, knotted, but not seated on it

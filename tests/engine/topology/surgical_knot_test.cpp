@@ -177,7 +177,7 @@ TEST(SurgicalKnot, TightnessFollowsTheWrap) {
 }
 
 // A simulated thread's centreline (nodes and Bezier samples) through the same analysis: the engine's
-// loose overhand knot is a trefoil and no surgical knot (its crossings do not wrap a bight).
+// loose overhand knot is a trefoil, and a half knot with nothing in its bight, of the same hand.
 TEST(SurgicalKnot, ThreadCenterlineOfAnOverhandKnot) {
   ThreadDef def;
   def.length = 0.1;
@@ -190,7 +190,10 @@ TEST(SurgicalKnot, ThreadCenterlineOfAnOverhandKnot) {
   EXPECT_EQ(line.size(), 4u * 60 + 1);
   const SurgicalKnotReport r = analyzeSurgicalKnot(line, {});
   EXPECT_EQ(r.topology.determinant, 3);
-  EXPECT_EQ(std::abs(r.topology.signature), 2);
+  ASSERT_EQ(std::abs(r.topology.signature), 2);
+  EXPECT_EQ(r.knotClass, SurgicalKnotClass::HalfKnot);
+  ASSERT_EQ(r.throws.size(), 1u);
+  EXPECT_EQ(r.throws[0].handedness, r.topology.signature < 0 ? Handedness::Right : Handedness::Left);
 }
 
 }  // namespace
