@@ -27,12 +27,15 @@ int segmentCount(std::size_t points, bool closed) {
 Real segmentPairGaussIntegral(const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& p4) {
   // Klenin and Langowski 2000, eq. 13-16: the solid angle of the quadrangle spanned by the four
   // vectors from segment 1's ends to segment 2's ends, signed by the handedness of the pair.
-  const Vec3 r13 = p3 - p1, r14 = p4 - p1, r23 = p3 - p2, r24 = p4 - p2;
+  const Vec3 r12 = p2 - p1, r34 = p4 - p3, r13 = p3 - p1, r14 = p4 - p1, r23 = p3 - p2, r24 = p4 - p2;
+  // Coplanar segments subtend no solid angle. Near coplanarity (collinear pieces of a straight
+  // tail, say) the normals below are cross products of nearly parallel vectors, all rounding: the
+  // omitted contribution is of the order of the tolerance.
+  const Real orientation = r34.cross(r12).dot(r13);
+  if (std::abs(orientation) <= 1e-9 * r34.norm() * r12.norm() * r13.norm()) return 0;
   const Vec3 n1 = unitCross(r13, r14), n2 = unitCross(r14, r24), n3 = unitCross(r24, r23), n4 = unitCross(r23, r13);
   if (n1.isZero() || n2.isZero() || n3.isZero() || n4.isZero()) return 0;
   const Real omega = clampedAsin(n1.dot(n2)) + clampedAsin(n2.dot(n3)) + clampedAsin(n3.dot(n4)) + clampedAsin(n4.dot(n1));
-  const Real orientation = (p4 - p3).cross(p2 - p1).dot(r13);
-  if (orientation == 0) return 0;
   return orientation > 0 ? omega : -omega;
 }
 
