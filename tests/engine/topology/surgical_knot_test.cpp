@@ -108,6 +108,38 @@ TEST(SurgicalKnot, TightlyStackedThrows) {
   expectThrows(tight({{2, false}, {1, true}, {1, false}}), SurgicalKnotClass::Surgeons, 13, 0.5 * kNoise);
 }
 
+// The polyline at an even spacing of 0.5 mm (about four points per turn of the wrap, as a thread's
+// nodes with a few Bezier samples between them give): the same throws.
+TEST(SurgicalKnot, CoarselySampledThread) {
+  const auto resample = [](const std::vector<Vec3>& p, Real step) {
+    std::vector<Vec3> out{p.front()};
+    Real carry = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      const Real l = (p[i] - p[i - 1]).norm();
+      Real t = step - carry;
+      for (; t <= l; t += step) out.push_back(p[i - 1] + (p[i] - p[i - 1]) * (t / l));
+      carry = l - (t - step);
+    }
+    out.push_back(p.back());
+    return out;
+  };
+  std::mt19937 rng(14);
+  for (const std::vector<ThrowDef>& throws : {std::vector<ThrowDef>{{1, true}, {1, false}}, std::vector<ThrowDef>{{2, false}, {1, true}}}) {
+    const SurgicalKnotCurves c = surgicalKnot(knot(throws));
+    SurgicalKnotCurves coarse{resample(c.thread, 5e-4), c.ring};
+    for (int trial = 0; trial < 4; ++trial) {
+      const Turned t = turned(coarse, rng, 0);
+      const SurgicalKnotReport r = analyzeSurgicalKnot(t.thread, t.ring);
+      ASSERT_EQ(r.throws.size(), throws.size());
+      for (std::size_t k = 0; k < throws.size(); ++k) {
+        EXPECT_EQ(r.throws[k].handedness, throws[k].rightHanded ? Handedness::Right : Handedness::Left);
+        EXPECT_EQ(r.throws[k].isDouble, throws[k].turns == 2);
+      }
+      EXPECT_TRUE(r.loops.empty());
+    }
+  }
+}
+
 // A curl in a tail is a loop, found whichever view the diagram takes, and does not disturb the
 // throws.
 TEST(SurgicalKnot, AccidentalLoop) {

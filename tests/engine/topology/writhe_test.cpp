@@ -26,6 +26,10 @@ TEST(Writhe, PlanarCurvesHaveNone) {
   // Turned out of the coordinate planes: still planar, up to the rounding of asin near +-1.
   const Quat q = test::randomRotation(rng);
   EXPECT_NEAR(writhe(test::transformed(p, q, Vec3(1, 2, 3), 0, rng), true), 0, 1e-6);
+  // A straight line cut into collinear pieces and turned (rounding breaks the collinearity).
+  std::vector<Vec3> line;
+  for (int k = 0; k < 40; ++k) line.emplace_back(0.01 * k, 0, 0);
+  EXPECT_NEAR(writhe(test::transformed(line, q, Vec3(0.1, 0.2, 0.3), 0, rng), false), 0, 1e-9);
 }
 
 // Writhe is the signed crossing number averaged over all view directions (Fuller 1971; the Gauss
