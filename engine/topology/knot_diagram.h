@@ -44,8 +44,9 @@ struct KnotDiagram {
   int segmentCount = 0;
   std::vector<Crossing> crossings;
   std::vector<Passage> passages;  ///< in order along the curve
-  // Smallest over/under depth gap relative to the median segment length, and the smallest |sin| of
-  // a crossing angle: how far the projection is from a degenerate one.
+  // Smallest over/under depth gap relative to the median segment length (small: two strands nearly
+  // touch, whatever the view), and the smallest |sin| of a crossing angle (small: a grazing,
+  // near-degenerate view).
   Real minDepthGap = 0;
   Real minSinAngle = 1;
 

@@ -27,6 +27,9 @@ struct KnotInvariants {
   int signature = 0;             ///< sign convention: -2 for the right-handed trefoil
   int crossings = 0;             ///< crossings of the diagram they came from
   KnotType type = KnotType::Unknot;
+  // The same determinant and signature: still the same knot as far as these invariants tell (what
+  // a contact test checks when a knot must survive a simulation).
+  bool sameKnot(const KnotInvariants& o) const { return determinant == o.determinant && signature == o.signature; }
 };
 
 // Determinant of a knot diagram: |det| of the colouring matrix (2 at the over-arc, -1 at each
@@ -35,7 +38,7 @@ struct KnotInvariants {
 // remainder theorem.
 std::int64_t knotDeterminant(const KnotDiagram& diagram);
 
-// Signature by Gordon and Litherland (1978), Theorem 6'': sign(G) - mu, with G the Goeritz matrix of
+// Signature by Gordon and Litherland (1978): sign(G) - mu, with G the Goeritz matrix of
 // the white regions of a checkerboard colouring and mu the sum of the crossing incidences eta over
 // the crossings of type II. A diagram of one closed curve only.
 // `otherShading` swaps the colours (either colouring gives the same signature: a self-check).

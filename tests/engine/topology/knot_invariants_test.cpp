@@ -100,6 +100,8 @@ TEST(KnotInvariants, SquareAndGranny) {
   expectOpen(granny, 9, 2 * trefoil, 2e-5, 7);
   expectOpen(grannyMirror, 9, -2 * trefoil, 2e-5, 8);
   EXPECT_EQ(openCurveInvariants(square).type, KnotType::SquareKnot);
+  EXPECT_FALSE(openCurveInvariants(square).sameKnot(openCurveInvariants(granny)));
+  EXPECT_TRUE(openCurveInvariants(granny).sameKnot(openCurveInvariants(overhandKnotSequence({false, false}, 0.012, 1e-3, 0.02))));
   EXPECT_EQ(openCurveInvariants(granny).type, trefoil < 0 ? KnotType::RightGranny : KnotType::LeftGranny);
 }
 
