@@ -55,6 +55,46 @@ TEST(Writhe, HelixPerTurnMatchesFuller) {
   }
 }
 
+// A plectoneme: a thread folded back on itself, the two halves interwound as a double helix of
+// radius a and n turns about z, with a straight tail per half. Per turn, each half is a helix
+// writhing 1 - cos(alpha) (Fuller 1971, alpha the angle of its tangent to the axis) and the two
+// halves, running opposite ways, link -1: Wr = Wr1 + Wr2 + 2 Lk12 = -2 cos(alpha) per turn.
+std::vector<Vec3> plectoneme(Real turns, Real a, Real pitch) {
+  std::vector<Vec3> out;
+  const int n = static_cast<int>(64 * turns) + 1;
+  const Real height = turns * pitch;
+  for (int k = 0; k <= 20; ++k) out.emplace_back(a, 0, -0.2 + 0.01 * k);  // tail in
+  for (int k = 1; k <= n; ++k) {
+    const Real u = Real(k) / n, phi = 2 * kPi * turns * u;
+    out.emplace_back(a * std::cos(phi), a * std::sin(phi), height * u);
+  }
+  // The end loop: half a turn over the top to the other strand.
+  const Real phiTop = 2 * kPi * turns;
+  for (int k = 1; k < 16; ++k) {
+    const Real b = kPi * k / 16;
+    out.emplace_back(a * std::cos(phiTop) * std::cos(b), a * std::sin(phiTop) * std::cos(b), height + a * std::sin(b));
+  }
+  for (int k = n; k >= 1; --k) {
+    const Real u = Real(k) / n, phi = 2 * kPi * turns * u;
+    out.emplace_back(-a * std::cos(phi), -a * std::sin(phi), height * u);
+  }
+  for (int k = 0; k <= 20; ++k) out.emplace_back(-a, 0, -0.01 * k);  // tail out
+  return out;
+}
+
+TEST(Writhe, PlectonemeWritheGrowsWithItsTurns) {
+  const Real a = 0.01, pitch = 0.04, alpha = std::atan2(2 * kPi * a, pitch);
+  Real previous = 0;
+  for (int turns = 1; turns <= 6; ++turns) {
+    const Real w = writhe(plectoneme(turns, a, pitch), false);
+    EXPECT_LT(w, previous - std::cos(alpha)) << turns << " turns";
+    previous = w;
+  }
+  // Per added turn (the ends cancel in the difference): -2 cos(alpha) within 2%.
+  const Real perTurn = writhe(plectoneme(8, a, pitch), false) - writhe(plectoneme(4, a, pitch), false);
+  EXPECT_NEAR(perTurn / 4, -2 * std::cos(alpha), 0.02 * 2 * std::cos(alpha));
+}
+
 TEST(Linking, HopfAndTorusLinksAreIntegers) {
   std::vector<Vec3> a, b;
   for (int k = 0; k < 200; ++k) {
