@@ -213,7 +213,6 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
   // widened by half a turn (whole turns and a little straight leg, which adds nearly nothing), the
   // throw's extent is the crossings widened by a quarter turn.
   const Real spacingGuess = typical > 0 ? typical : 4 * options.threadRadius;
-  std::vector<std::vector<Vec3>> knotPieces;
   Real a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
   std::vector<Range> wraps;  // the throws' half-turn widened ranges, which take in their whole wraps
   for (std::size_t k = 0; k < groups.size(); ++k) {
@@ -290,7 +289,7 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
   }
 
   if (!r.throws.empty()) {
-    knotPieces = {piece(thread, s, a0, a1), piece(thread, s, b0, b1)};
+    const std::vector<std::vector<Vec3>> knotPieces{piece(thread, s, a0, a1), piece(thread, s, b0, b1)};
     const auto [center, radius] = centroidAndRadius(knotPieces);
     r.knotCenter = center;
     r.knotRadius = radius;
