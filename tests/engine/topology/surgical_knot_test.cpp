@@ -208,6 +208,23 @@ TEST(SurgicalKnot, TightnessFollowsTheWrap) {
   EXPECT_GT(rt.knotArcLength, 2 * 2 * 0.5 * wrap);
 }
 
+// The generated square knot as a thread's initial shape (nodes laid along it by arc length): the
+// thread's own centreline, nodes and Bezier samples, still reads as the same knot on its ring.
+TEST(SurgicalKnot, GeneratedKnotAsAThreadShape) {
+  const SurgicalKnotCurves c = surgicalKnot(knot({{2, true}, {1, false}}));
+  ThreadDef def;
+  def.centerline = c.thread;
+  def.length = polylineLength(c.thread);
+  def.segments = 200;
+  ASSERT_EQ(validateThreadDef(def), "");
+  const Thread thread(def);
+  const SurgicalKnotReport r = analyzeSurgicalKnot(threadCenterline(thread, 3), c.ring);
+  EXPECT_EQ(r.knotClass, SurgicalKnotClass::Surgeons);
+  EXPECT_NE(r.ringLinkingNumber, 0);
+  EXPECT_FALSE(r.airKnot);
+  EXPECT_TRUE(r.loops.empty());
+}
+
 // A simulated thread's centreline (nodes and Bezier samples) through the same analysis: the engine's
 // loose overhand knot is a trefoil, and a half knot with nothing in its bight, of the same hand.
 TEST(SurgicalKnot, ThreadCenterlineOfAnOverhandKnot) {
