@@ -16,9 +16,10 @@ std::vector<Vec3> torusKnot(int p, int q, Real majorRadius, Real minorRadius, in
 // Closed figure-eight knot ((2 + cos 2t) cos 3t, (2 + cos 2t) sin 3t, sin 4t) times `scale`.
 std::vector<Vec3> figureEightKnot(Real scale, int samples);
 
-// Open overhand knots (engine's overhandKnotCenterline, or its mirror image) tied one after the
-// other along +z, joined by straight pieces and with straight tails `tail` long: their closure at
-// infinity is the connected sum (two of opposite handedness: a square knot; the same: a granny).
+// Open overhand knots (engine's overhandKnotCenterline, a left-handed trefoil, or its mirror image
+// where `mirrored`) tied one after the other along +z, joined by straight pieces and with straight
+// tails `tail` long: their closure at infinity is the connected sum (two of opposite handedness: a
+// square knot; the same: a granny).
 std::vector<Vec3> overhandKnotSequence(const std::vector<bool>& mirrored, Real size, Real clearance, Real tail);
 
 // One throw of a surgical knot: the two strands twist around each other along the throw, 3 half
