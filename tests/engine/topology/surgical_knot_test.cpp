@@ -1,0 +1,249 @@
+#include "engine/topology/surgical_knot.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/thread/initial_shape.h"
+#include "engine/thread/thread.h"
+#include "engine/topology/knot_curves.h"
+#include "engine/topology/thread_curve.h"
+#include "tests/engine/topology/topology_fixtures.h"
+
+namespace engine {
+namespace {
+
+constexpr Real kNoise = 2e-5;  // [m], a sixth of the thread radius
+
+struct Turned {
+  std::vector<Vec3> thread, ring;
+};
+
+// The generated knot turned and moved at random, its points shaken by noise (below the sample
+// spacing: noise larger than that ties the polyline into knots of its own).
+Turned turned(const SurgicalKnotCurves& c, std::mt19937& rng, Real noise = kNoise) {
+  const Quat q = test::randomRotation(rng);
+  const Vec3 shift(0.01, -0.02, 0.03);
+  return {test::transformed(c.thread, q, shift, noise, rng), test::transformed(c.ring, q, shift, 0, rng)};
+}
+
+SurgicalKnotDef knot(std::vector<ThrowDef> throws) {
+  SurgicalKnotDef d;
+  d.throws = std::move(throws);
+  return d;
+}
+
+// Off its ring the throws are overhand knots in a row (tangles 3 and 5 closed: T(2, 3) and T(2, 5)),
+// a connected sum: the determinant multiplies (3, 5) and the signature adds (-2, -4 right-handed).
+std::pair<std::int64_t, int> expectedTopology(const std::vector<ThrowDef>& throws) {
+  std::int64_t det = 1;
+  int sig = 0;
+  for (const ThrowDef& t : throws) {
+    det *= t.turns == 2 ? 5 : 3;
+    sig += (t.turns == 2 ? 4 : 2) * (t.rightHanded ? -1 : 1);
+  }
+  return {det, sig};
+}
+
+// Analyses the knot in several poses, with and without its ring, and checks the throws and class.
+void expectThrows(const SurgicalKnotDef& def, SurgicalKnotClass cls, unsigned seed, Real noise = kNoise) {
+  std::mt19937 rng(seed);
+  const SurgicalKnotCurves c = surgicalKnot(def);
+  const std::vector<ThrowDef>& expected = def.throws;
+  for (int trial = 0; trial < 4; ++trial) {
+    const Turned t = turned(c, rng, noise);
+    for (const bool withRing : {true, false}) {
+      const SurgicalKnotReport r = analyzeSurgicalKnot(t.thread, withRing ? t.ring : std::vector<Vec3>{});
+      SCOPED_TRACE(testing::Message() << "trial " << trial << (withRing ? " with ring" : " without ring"));
+      EXPECT_EQ(r.knotClass, cls) << surgicalKnotClassName(r.knotClass);
+      ASSERT_EQ(r.throws.size(), expected.size());
+      for (std::size_t k = 0; k < expected.size(); ++k) {
+        EXPECT_EQ(r.throws[k].handedness, expected[k].rightHanded ? Handedness::Right : Handedness::Left) << "throw " << k;
+        EXPECT_EQ(r.throws[k].isDouble, expected[k].turns == 2) << "throw " << k;
+        EXPECT_NEAR(r.throws[k].turns, expected[k].turns + 0.5, 0.3) << "throw " << k;
+      }
+      EXPECT_TRUE(r.loops.empty());
+      EXPECT_EQ(r.strayCrossings, 0);
+      EXPECT_EQ(std::abs(r.ringLinkingNumber), withRing ? 1 : 0);
+      EXPECT_FALSE(r.airKnot);
+      const auto [det, sig] = expectedTopology(expected);
+      EXPECT_EQ(r.topology.determinant, det);
+      EXPECT_EQ(r.topology.signature, sig);
+    }
+  }
+}
+
+TEST(SurgicalKnot, HalfKnotsOfEachHand) {
+  expectThrows(knot({{1, true}}), SurgicalKnotClass::HalfKnot, 1);
+  expectThrows(knot({{1, false}}), SurgicalKnotClass::HalfKnot, 2);
+}
+
+TEST(SurgicalKnot, DoubleThrow) {
+  expectThrows(knot({{2, false}}), SurgicalKnotClass::DoubleThrow, 3);
+}
+
+TEST(SurgicalKnot, SquareAgainstGranny) {
+  expectThrows(knot({{1, true}, {1, false}}), SurgicalKnotClass::Square, 4);
+  expectThrows(knot({{1, false}, {1, false}}), SurgicalKnotClass::Granny, 5);
+  // Three alternating throws still make a square knot; a repeated hand anywhere makes a granny.
+  expectThrows(knot({{1, true}, {1, false}, {1, true}}), SurgicalKnotClass::Square, 6);
+  expectThrows(knot({{1, true}, {1, false}, {1, false}}), SurgicalKnotClass::Granny, 7);
+}
+
+TEST(SurgicalKnot, SurgeonsKnot) {
+  expectThrows(knot({{2, true}, {1, false}}), SurgicalKnotClass::Surgeons, 8);
+  expectThrows(knot({{2, false}, {1, true}, {1, false}}), SurgicalKnotClass::Surgeons, 9);
+}
+
+// Throws pulled tight and stacked close: wraps 0.32 mm across a 0.25 mm thread, 1 mm pitch, 0.3 mm
+// between throws.
+TEST(SurgicalKnot, TightlyStackedThrows) {
+  const auto tight = [](std::vector<ThrowDef> throws) {
+    SurgicalKnotDef d = knot(std::move(throws));
+    d.wrapRadius = 1.6e-4;
+    d.pitch = 1.0e-3;
+    d.throwGap = 0.3e-3;
+    return d;
+  };
+  expectThrows(tight({{1, true}, {1, false}}), SurgicalKnotClass::Square, 11, 0.5 * kNoise);
+  expectThrows(tight({{1, true}, {1, true}}), SurgicalKnotClass::Granny, 12, 0.5 * kNoise);
+  expectThrows(tight({{2, false}, {1, true}, {1, false}}), SurgicalKnotClass::Surgeons, 13, 0.5 * kNoise);
+}
+
+// The polyline at an even spacing of 0.5 mm (about four points per turn of the wrap, as a thread's
+// nodes with a few Bezier samples between them give): the same throws.
+TEST(SurgicalKnot, CoarselySampledThread) {
+  const auto resample = [](const std::vector<Vec3>& p, Real step) {
+    std::vector<Vec3> out{p.front()};
+    Real carry = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      const Real l = (p[i] - p[i - 1]).norm();
+      Real t = step - carry;
+      for (; t <= l; t += step) out.push_back(p[i - 1] + (p[i] - p[i - 1]) * (t / l));
+      carry = l - (t - step);
+    }
+    out.push_back(p.back());
+    return out;
+  };
+  std::mt19937 rng(14);
+  for (const std::vector<ThrowDef>& throws : {std::vector<ThrowDef>{{1, true}, {1, false}}, std::vector<ThrowDef>{{2, false}, {1, true}}}) {
+    const SurgicalKnotCurves c = surgicalKnot(knot(throws));
+    SurgicalKnotCurves coarse{resample(c.thread, 5e-4), c.ring};
+    for (int trial = 0; trial < 4; ++trial) {
+      const Turned t = turned(coarse, rng, 0);
+      const SurgicalKnotReport r = analyzeSurgicalKnot(t.thread, t.ring);
+      ASSERT_EQ(r.throws.size(), throws.size());
+      for (std::size_t k = 0; k < throws.size(); ++k) {
+        EXPECT_EQ(r.throws[k].handedness, throws[k].rightHanded ? Handedness::Right : Handedness::Left);
+        EXPECT_EQ(r.throws[k].isDouble, throws[k].turns == 2);
+      }
+      EXPECT_TRUE(r.loops.empty());
+    }
+  }
+}
+
+// A curl in a tail is a loop, found whichever view the diagram takes, and does not disturb the
+// throws.
+TEST(SurgicalKnot, AccidentalLoop) {
+  SurgicalKnotDef def = knot({{1, true}, {1, false}});
+  def.loopRadius = 2e-3;
+  const SurgicalKnotCurves c = surgicalKnot(def);
+  std::mt19937 rng(10);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Turned t = turned(c, rng);
+    const SurgicalKnotReport r = analyzeSurgicalKnot(t.thread, t.ring);
+    EXPECT_EQ(r.knotClass, SurgicalKnotClass::Square);
+    ASSERT_EQ(r.loops.size(), 1u);
+    EXPECT_GT(std::abs(r.loops[0].writhe), 0.6);
+    // The curl sits half way along a tail, well away from the knot, and is about a loop long.
+    EXPECT_GT((r.loops[0].center - r.knotCenter).norm(), 0.3 * def.tail);
+    EXPECT_GT(r.loops[0].end - r.loops[0].begin, def.loopRadius);
+  }
+}
+
+TEST(SurgicalKnot, AirKnotAndRingPassage) {
+  SurgicalKnotDef def = knot({{1, true}, {1, false}});
+  const SurgicalKnotCurves seated = surgicalKnot(def);
+  const SurgicalKnotReport a = analyzeSurgicalKnot(seated.thread, seated.ring);
+  EXPECT_FALSE(a.airKnot);
+  EXPECT_LT(a.ringDistance, 2 * def.postHeight);
+  def.postHeight = 1e-2;
+  const SurgicalKnotCurves high = surgicalKnot(def);
+  const SurgicalKnotReport b = analyzeSurgicalKnot(high.thread, high.ring);
+  EXPECT_TRUE(b.airKnot);
+  EXPECT_EQ(b.knotClass, SurgicalKnotClass::Square);
+  EXPECT_GT(b.ringDistance, 0.8 * def.postHeight);
+  EXPECT_GT(b.centerRingDistance, b.ringDistance);
+  // The same knot beside a ring it does not pass through: unlinked, so no air knot either.
+  std::vector<Vec3> away;
+  for (const Vec3& x : high.ring) away.push_back(x + Vec3(0.05, 0, 0));
+  const SurgicalKnotReport c = analyzeSurgicalKnot(high.thread, away);
+  EXPECT_EQ(c.ringLinkingNumber, 0);
+  EXPECT_FALSE(c.airKnot);
+  EXPECT_EQ(c.knotClass, SurgicalKnotClass::Square);
+}
+
+// The generated knot is a usable initial thread shape: its strands keep well clear of each other.
+TEST(SurgicalKnot, GeneratedKnotKeepsClearance) {
+  SurgicalKnotDef def = knot({{2, true}, {1, false}, {1, true}});
+  const SurgicalKnotCurves c = surgicalKnot(def);
+  EXPECT_GT(polylineSelfDistance(c.thread, kPi * def.wrapRadius * 1.1), 1.6 * def.wrapRadius);
+}
+
+// Tightness: the same throws wrapped closer and steeper give a smaller, shorter knot.
+TEST(SurgicalKnot, TightnessFollowsTheWrap) {
+  SurgicalKnotDef loose = knot({{1, true}, {1, false}});
+  loose.wrapRadius = 4e-4;
+  loose.pitch = 2.5e-3;
+  SurgicalKnotDef tight = loose;
+  tight.wrapRadius = 1.5e-4;
+  tight.pitch = 0.8e-3;
+  tight.throwGap = 1.2e-3;
+  const SurgicalKnotCurves l = surgicalKnot(loose), t = surgicalKnot(tight);
+  const SurgicalKnotReport rl = analyzeSurgicalKnot(l.thread, l.ring), rt = analyzeSurgicalKnot(t.thread, t.ring);
+  EXPECT_EQ(rl.knotClass, SurgicalKnotClass::Square);
+  EXPECT_EQ(rt.knotClass, SurgicalKnotClass::Square);
+  EXPECT_LT(rt.tightness, 0.6 * rl.tightness);
+  EXPECT_LT(rt.knotArcLength, 0.6 * rl.knotArcLength);
+  // The thread inside the throws is at least the helix length of their wraps.
+  const Real wrap = std::hypot(2 * kPi * tight.wrapRadius, tight.pitch);
+  EXPECT_GT(rt.knotArcLength, 2 * 2 * 0.5 * wrap);
+}
+
+// The generated square knot as a thread's initial shape (nodes laid along it by arc length): the
+// thread's own centreline, nodes and Bezier samples, still reads as the same knot on its ring.
+TEST(SurgicalKnot, GeneratedKnotAsAThreadShape) {
+  const SurgicalKnotCurves c = surgicalKnot(knot({{2, true}, {1, false}}));
+  ThreadDef def;
+  def.centerline = c.thread;
+  def.length = polylineLength(c.thread);
+  def.segments = 200;
+  ASSERT_EQ(validateThreadDef(def), "");
+  const Thread thread(def);
+  const SurgicalKnotReport r = analyzeSurgicalKnot(threadCenterline(thread, 3), c.ring);
+  EXPECT_EQ(r.knotClass, SurgicalKnotClass::Surgeons);
+  EXPECT_NE(r.ringLinkingNumber, 0);
+  EXPECT_FALSE(r.airKnot);
+  EXPECT_TRUE(r.loops.empty());
+}
+
+// A simulated thread's centreline (nodes and Bezier samples) through the same analysis: the engine's
+// loose overhand knot is a trefoil, and a half knot with nothing in its bight, of the same hand.
+TEST(SurgicalKnot, ThreadCenterlineOfAnOverhandKnot) {
+  ThreadDef def;
+  def.length = 0.1;
+  def.segments = 60;
+  def.centerline = overhandKnotCenterline(Vec3::Zero(), 0.01, 0.1, 1e-3);
+  ASSERT_FALSE(def.centerline.empty());
+  ASSERT_EQ(validateThreadDef(def), "");
+  const Thread thread(def);
+  const std::vector<Vec3> line = threadCenterline(thread, 4);
+  EXPECT_EQ(line.size(), 4u * 60 + 1);
+  const SurgicalKnotReport r = analyzeSurgicalKnot(line, {});
+  EXPECT_EQ(r.topology.determinant, 3);
+  ASSERT_EQ(std::abs(r.topology.signature), 2);
+  EXPECT_EQ(r.knotClass, SurgicalKnotClass::HalfKnot);
+  ASSERT_EQ(r.throws.size(), 1u);
+  EXPECT_EQ(r.throws[0].handedness, r.topology.signature < 0 ? Handedness::Right : Handedness::Left);
+}
+
+}  // namespace
+}  // namespace engine
