@@ -14,6 +14,7 @@ add_library(suturesim_engine
   collision/segment_bvh.cpp
   collision/shape.cpp
   collision/triangle_mesh.cpp
+  rigid/instrument.cpp
   topology/writhe.cpp
   topology/knot_diagram.cpp
   topology/knot_invariants.cpp

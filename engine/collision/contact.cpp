@@ -217,6 +217,12 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
     Aabb shapeBox;
     shapeBox.lo = lo;
     shapeBox.hi = hi;
+    // A moving shape sweeps its box in the step (doubled, as the segments' boxes).
+    const Real extent = 0.5 * (hi - lo).norm();
+    if (std::isfinite(extent)) {
+      const Real speed = shape.velocity.norm() + shape.angularVelocity.norm() * extent;
+      shapeBox.inflate(std::min(sweep, 2 * h * speed));
+    }
     for (int k = 0; k < threadCount; ++k) {
       trees_[k].query(shapeBox, hits_);
       std::sort(hits_.begin(), hits_.end());
@@ -261,7 +267,8 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
           if (u > 0 && u < 1) consider(1, t, u);
         }
         for (const Contact& c : best)
-          if (c.gap < 1e300 && within(c.gap, margin(k), velocity(k, i, c.a.u), c.normal)) out.push_back(c);
+          if (c.gap < 1e300 && within(c.gap, margin(k), velocity(k, i, c.a.u) - shape.velocityAt(c.pointB), c.normal))
+            out.push_back(c);
       }
     }
   }

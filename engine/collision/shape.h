@@ -37,6 +37,10 @@ struct Shape {
   Real ringRadius = 0;  ///< torus: radius of the centre circle [m]
   std::shared_ptr<const TriangleMesh> mesh;
   Real friction = 0;  ///< Coulomb coefficient against the thread
+  // Rigid motion of a moving (kinematic) shape during the step; zero for static ones.
+  Vec3 velocity = Vec3::Zero();         ///< of pose.position [m/s]
+  Vec3 angularVelocity = Vec3::Zero();  ///< world frame [rad/s]
+  Vec3 velocityAt(const Vec3& x) const { return velocity + angularVelocity.cross(x - pose.position); }
 
   SurfacePoint closest(const Vec3& x) const;
   // Distance to one triangle of a mesh shape (world space).

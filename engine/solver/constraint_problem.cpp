@@ -44,7 +44,8 @@ ConstraintSolution solveProjectedGaussSeidel(const ConstraintProblem& p, int max
           lambda(i) = std::max<Real>(0, lambda(i) + (p.target(i) - velocity(i)) / p.W(i, i));
           // Friction of this contact: a 2x2 block solve for zero sliding, then the disk.
           const Eigen::Matrix<Real, 2, 2> Wt = p.W.block<2, 2>(i + 1, i + 1);
-          const Eigen::Matrix<Real, 2, 1> vt(velocity(i + 1), velocity(i + 2));
+          // Sliding relative to the target: a moving surface's own tangential velocity.
+          const Eigen::Matrix<Real, 2, 1> vt(velocity(i + 1) - p.target(i + 1), velocity(i + 2) - p.target(i + 2));
           Eigen::Matrix<Real, 2, 1> lt = lambda.segment<2>(i + 1);
           if (Wt.determinant() > 1e-12 * Wt.squaredNorm()) lt -= Wt.inverse() * vt;
           const Real limit = p.friction[i] * lambda(i);

@@ -62,7 +62,100 @@ int World::createThread(const ThreadDef& def) {
 
 int World::addShape(const Shape& shape) {
   shapes_.push_back(shape);
+  buildCollisionShapes({}, {}, 0);
   return static_cast<int>(shapes_.size()) - 1;
+}
+
+int World::addInstrument(const InstrumentDef& def) {
+  InstrumentState s;
+  s.def = def;
+  s.pose = s.target = s.goal = def.pose;
+  s.pose.jaw = s.target.jaw = s.goal.jaw = std::clamp<Real>(def.pose.jaw, 0, def.maxJaw);
+  const int id = nextInstrument_++;
+  instruments_.emplace(id, s);
+  buildCollisionShapes({}, {}, 0);
+  return id;
+}
+
+void World::removeInstrument(int id) {
+  const InstrumentState& s = instruments_.at(id);
+  if (s.grasp.active())
+    instrumentEvents_.push_back({time_, InstrumentEventKind::Drop, id, s.grasp.thread, s.grasp.segment, s.grasp.u, -1});
+  instruments_.erase(id);
+  buildCollisionShapes({}, {}, 0);
+}
+
+void World::setInstrumentTarget(int id, const InstrumentPose& target) { instruments_.at(id).target = target; }
+
+void World::buildCollisionShapes(const std::map<int, InstrumentPose>& poses, const std::map<int, InstrumentPose>& next,
+                                 Real h) {
+  collisionShapes_ = shapes_;
+  shapeOwner_.assign(shapes_.size(), -1);
+  for (const auto& [id, s] : instruments_) {
+    const auto p = poses.find(id);
+    const auto q = next.find(id);
+    const InstrumentPose& from = p != poses.end() ? p->second : s.pose;
+    const InstrumentShapes parts = instrumentShapes(s.def, from, q != next.end() ? q->second : from, h);
+    collisionShapes_.insert(collisionShapes_.end(), parts.begin(), parts.end());
+    shapeOwner_.insert(shapeOwner_.end(), kInstrumentShapes, id);
+  }
+}
+
+void World::dropHeldContacts() {
+  // Between the closed jaws, inside their length: the region the attachment holds.
+  auto held = [this](const Contact& c) {
+    if (c.threadThread() || shapeOwner_[c.shape] < 0) return false;
+    const InstrumentState& s = instruments_.at(shapeOwner_[c.shape]);
+    if (!s.grasp.active() || s.grasp.thread != c.a.thread) return false;
+    const Vec3 local = s.pose.orientation.conjugate() * (c.pointA - s.pose.tip);
+    const InstrumentGeometry& g = s.def.geometry;
+    return local.x() > -g.jawLength - g.jawRadius && local.x() < g.jawRadius && std::abs(local.z()) < g.jawRadius &&
+           std::abs(local.y()) < g.jawRadius;
+  };
+  contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(), held), contacts_.end());
+}
+
+void World::remapGrasps(int thread, int tail, int firstTail, int lost) {
+  for (auto& [id, s] : instruments_) {
+    Grasp& g = s.grasp;
+    if (!g.active() || g.thread != thread) continue;
+    if (g.segment == lost) {
+      instrumentEvents_.push_back({time_, InstrumentEventKind::Drop, id, g.thread, g.segment, g.u, -1});
+      g = Grasp{};
+    } else if (g.segment >= firstTail) {
+      g.thread = tail;
+      g.segment -= firstTail;
+    }
+  }
+}
+
+void World::updateJaws(const std::map<int, Real>& jawBefore) {
+  for (auto& [id, s] : instruments_) {
+    const Real closeAt = s.def.graspAngle;
+    const bool closing = jawBefore.at(id) >= closeAt && s.pose.jaw < closeAt;
+    if (s.grasp.active() && s.pose.jaw >= closeAt) {
+      instrumentEvents_.push_back(
+          {time_, InstrumentEventKind::Release, id, s.grasp.thread, s.grasp.segment, s.grasp.u, -1});
+      s.grasp = Grasp{};
+    }
+    if (!closing) continue;
+    const JawCapture c = captureBetweenJaws(s.def, s.pose, threads_, def_.contact.polyline);
+    if (c.thread < 0) continue;
+    if (s.def.kind == InstrumentKind::NeedleDriver) {
+      s.grasp = Grasp{c.thread, c.segment, c.u, c.anchor};
+      instrumentEvents_.push_back({time_, InstrumentEventKind::Grasp, id, c.thread, c.segment, c.u, -1});
+      continue;
+    }
+    // The blades cut at the nearest node: a cut inside a segment would need a new rest shape
+    // for both halves; the node keeps every segment whole, so the lengths add up exactly.
+    const int node = c.segment + (c.u < 0.5 ? 0 : 1);
+    if (node <= 0 || node >= threads_[c.thread].nodeCount() - 1) continue;  // at a free end: nothing to cut off
+    Thread tail = threads_[c.thread].splitAtNode(node);
+    threads_.push_back(std::move(tail));
+    const int newThread = static_cast<int>(threads_.size()) - 1;
+    instrumentEvents_.push_back({time_, InstrumentEventKind::Cut, id, c.thread, node, 0, newThread});
+    remapGrasps(c.thread, newThread, node, -1);
+  }
 }
 
 void World::buildRows(Real h) {
@@ -104,12 +197,39 @@ void World::buildRows(Real h) {
       // A separated contact may close its gap within the step (no tunnelling); a penetration is
       // pushed out by a fraction of its depth.
       const Real gapTarget = c.gap >= 0 ? -c.gap / h : -cs.stabilization * c.gap / h;
-      target.push_back(d == 0 ? gapTarget : 0);
+      // On a moving shape the gap closes relative to its surface, and friction acts on the
+      // sliding relative to it.
+      const Real surface = c.threadThread() ? 0 : dirs[d].dot(collisionShapes_[c.shape].velocityAt(c.pointB));
+      target.push_back((d == 0 ? gapTarget : 0) + surface);
       reg.push_back(0);
       friction.push_back(d == 0 ? c.friction : 0);
       const Real w = found != warmStart_.end() ? found->second.dot(dirs[d]) : 0;
       warm.push_back(d == 0 ? std::max<Real>(0, w) : w);
     }
+  }
+
+  // Grasps: three bilateral rows tying the thread point p(u) (the contacts' Bernstein-weight
+  // entries) to the jaw point where it ends the step; the target closes the whole error.
+  graspRows_.clear();
+  for (const auto& [id, s] : instruments_) {
+    const Grasp& g = s.grasp;
+    if (!g.active() || !prepared_[g.thread]) continue;
+    const Thread& t = threads_[g.thread];
+    const Vec3 p0 = contactCurve(t, g.segment, cs.polyline).position(g.u);
+    const InstrumentPose& end = nextPose_.at(id);
+    const Vec3 anchor = end.tip + end.orientation * g.anchor;
+    for (int d = 0; d < 3; ++d) {
+      Row row;
+      row.count = curvePointEntries(t, CurveLocation{g.thread, g.segment, g.u}, Vec3::Unit(d), 1, cs.polyline,
+                                    row.entries);
+      rows_.push_back(row);
+      kind.push_back(RowKind::Bilateral);
+      target.push_back((anchor(d) - p0(d)) / h);
+      reg.push_back(0);
+      friction.push_back(0);
+      warm.push_back(0);
+    }
+    graspRows_.push_back(id);
   }
 
   const int R = static_cast<int>(rows_.size());
@@ -154,6 +274,11 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
           problem_.W(rowsOf[k][rr], rowsOf[k][c]) += e.J.dot(dvResp[k][e.node].col(c));
   }
 
+  // Two instruments holding the same point give dependent rows: a compliance far below any
+  // physical one keeps the free block regular.
+  const int graspStart = R - 3 * static_cast<int>(graspRows_.size());
+  for (int i = graspStart; i < R; ++i) problem_.reg(i) = 1e-12 * problem_.W(i, i);
+
   const SolverSettings& s = def.solver;
   const ConstraintSolution sol = s.method == ConstraintSolver::Direct
                                      ? solveActiveSet(problem_, s.maxIterations, s.tolerance, lambda_)
@@ -185,21 +310,43 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
     c.impulse = lambda_.segment<3>(r);
     const auto [t1, t2] = contactTangents(c);
     warm[c.key()] = c.impulse(0) * c.normal + c.impulse(1) * t1 + c.impulse(2) * t2;
+    if (!c.threadThread() && shapeOwner_[c.shape] >= 0)
+      instruments_.at(shapeOwner_[c.shape]).contactImpulse += std::abs(c.impulse(0));
     r += 3;
   }
   warmStart_ = std::move(warm);
+  for (int id : graspRows_) {
+    instruments_.at(id).graspImpulse += lambda_.segment<3>(r);
+    r += 3;
+  }
 }
 
 StepReport World::step() {
   breakEvents_.clear();
+  instrumentEvents_.clear();
+  // Kinematic bodies (DESIGN.md step 1): this step's goal, the target under the speed limits.
+  std::map<int, Real> jawBefore;
+  for (auto& [id, s] : instruments_) {
+    s.goal = limitedStep(s.def, s.pose, s.target, def_.timeStep);
+    s.contactImpulse = 0;
+    s.graspImpulse.setZero();
+    jawBefore[id] = s.pose.jaw;
+  }
+  stepEnd_ = time_ + def_.timeStep;
   StepReport report = advance(def_.timeStep, 0);
+  for (auto& [id, s] : instruments_) {
+    s.contactForce = s.contactImpulse / def_.timeStep;
+    s.graspForce = s.graspImpulse.norm() / def_.timeStep;
+  }
+  updateJaws(jawBefore);
+  buildCollisionShapes({}, {}, 0);
   ++steps_;
   report.time = time_;
   return report;
 }
 
 World::Snapshot World::snapshot() const {
-  Snapshot s{{}, {}, warmStart_, time_, breakEvents_.size()};
+  Snapshot s{{}, {}, warmStart_, instruments_, time_, breakEvents_.size(), instrumentEvents_.size()};
   for (const Thread& t : threads_) {
     s.nodes.push_back(t.nodes());
     std::vector<Real>& tension = s.tensions.emplace_back();
@@ -214,8 +361,10 @@ void World::restore(const Snapshot& s) {
     for (std::size_t i = 0; i < s.tensions[k].size(); ++i) threads_[k].segments()[i].tension = s.tensions[k][i];
   }
   warmStart_ = s.warmStart;
+  instruments_ = s.instruments;
   time_ = s.time;
   breakEvents_.resize(s.events);
+  instrumentEvents_.resize(s.instrumentEvents);
 }
 
 StepReport World::advance(Real h, int depth) {
@@ -307,6 +456,13 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   // not the start velocity, so that a thread set moving by a force in this step is caught too.
   Real longest = 0;
   motion_.resize(K);
+  // The instruments' share of the way to their goal in this (sub)step: contacts are found at
+  // the start poses, with the surfaces' velocities over the step.
+  nextPose_.clear();
+  const Real remaining = stepEnd_ - time_;
+  const Real share = remaining > def.timeStep * (1 + 1e-9) ? def.timeStep / remaining : 1;
+  for (const auto& [id, s] : instruments_) nextPose_[id] = interpolatePose(s.pose, s.goal, share);
+  buildCollisionShapes({}, nextPose_, def.timeStep);
   for (int k = 0; k < K; ++k) {
     const Thread& t = threads_[k];
     for (int i = 0; i < t.segmentCount(); ++i) longest = std::max(longest, t.restLength(i));
@@ -314,7 +470,8 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
     for (int i = 0; i < t.nodeCount(); ++i)
       motion_[k][i] = prepared_[k] ? Vec3(solvers_[k].freeVelocity(i).head<3>()) : t.nodes()[i].v;
   }
-  detector_.detect(threads_, motion_, shapes_, def.contact, def.timeStep, 2 * longest, contacts_);
+  detector_.detect(threads_, motion_, collisionShapes_, def.contact, def.timeStep, 2 * longest, contacts_);
+  dropHeldContacts();
   contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
                                  [this](const Contact& c) {
                                    return !prepared_[c.a.thread] || (c.threadThread() && !prepared_[c.b.thread]);
@@ -352,6 +509,8 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
       if (n.v.norm() > kDivergenceSpeed) report.diverged = true;
   }
   time_ += def.timeStep;
+  for (auto& [id, s] : instruments_) s.pose = nextPose_.at(id);
+  buildCollisionShapes({}, {}, 0);
   checkEndGaps(def, report);
 
   for (const Thread& thread : threads_) {
@@ -387,8 +546,9 @@ void World::checkEndGaps(const WorldDef& def, StepReport& report) const {
       gap = (through ? -d.norm() : d.norm()) - ra - rb - def.contact.tolerance;
       allowed = kAllowed * std::min(ra, rb);
     } else {
-      const SurfacePoint sp = c.triangle < 0 ? shapes_[c.shape].closest(ca.position(c.a.u))
-                                             : shapes_[c.shape].closestOnTriangle(c.triangle, ca.position(c.a.u));
+      const Shape& shape = collisionShapes_[c.shape];
+      const SurfacePoint sp = c.triangle < 0 ? shape.closest(ca.position(c.a.u))
+                                             : shape.closestOnTriangle(c.triangle, ca.position(c.a.u));
       gap = sp.distance - ra - def.contact.tolerance;
     }
     const Real penetration = std::max<Real>(0, -gap);
@@ -417,7 +577,9 @@ void World::breakThreads(StepReport& report) {
     if (worst < 0) continue;
     Thread tail = threads_[k].splitAt(worst);
     threads_.push_back(std::move(tail));
-    breakEvents_.push_back(BreakEvent{time_, k, static_cast<int>(threads_.size()) - 1, worst, worstTension});
+    const int newThread = static_cast<int>(threads_.size()) - 1;
+    breakEvents_.push_back(BreakEvent{time_, k, newThread, worst, worstTension});
+    remapGrasps(k, newThread, worst + 1, worst);
     ++report.breaks;
   }
 }
@@ -453,6 +615,15 @@ std::uint64_t World::stateHash() const {
       mix(n.v.data(), 3 * sizeof(Real));
       mix(n.w.data(), 3 * sizeof(Real));
     }
+  }
+  for (const auto& [id, s] : instruments_) {
+    mix(&id, sizeof id);
+    mix(s.pose.tip.data(), 3 * sizeof(Real));
+    mix(s.pose.orientation.coeffs().data(), 4 * sizeof(Real));
+    mix(&s.pose.jaw, sizeof s.pose.jaw);
+    mix(&s.grasp.thread, sizeof s.grasp.thread);
+    mix(&s.grasp.segment, sizeof s.grasp.segment);
+    mix(&s.grasp.u, sizeof s.grasp.u);
   }
   return hash;
 }

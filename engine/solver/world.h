@@ -8,6 +8,7 @@
 
 #include "engine/collision/contact.h"
 #include "engine/collision/shape.h"
+#include "engine/rigid/instrument.h"
 #include "engine/solver/constraint_problem.h"
 #include "engine/solver/settings.h"
 #include "engine/solver/step_report.h"
@@ -32,6 +33,25 @@ class World {
   // Adds a static rigid shape. Returns its index.
   int addShape(const Shape& shape);
 
+  // Adds a kinematic instrument; def must pass validateInstrumentDef. Returns its id (ids are
+  // never reused). It starts at rest at def.pose, with that pose as its target.
+  int addInstrument(const InstrumentDef& def);
+  // Removes it; a grasp it held is dropped (a Drop event until the next step).
+  void removeInstrument(int id);
+  // The pose the instrument moves towards from the next step on, within its limits.
+  void setInstrumentTarget(int id, const InstrumentPose& target);
+  bool hasInstrument(int id) const { return instruments_.count(id) > 0; }
+  // Pose, grasp and the last step's contact and grasp forces (id must exist).
+  const InstrumentState& instrument(int id) const { return instruments_.at(id); }
+  const std::map<int, InstrumentState>& instruments() const { return instruments_; }
+  // Grasps, releases, drops and cuts of the last step, in order.
+  const std::vector<InstrumentEvent>& instrumentEvents() const { return instrumentEvents_; }
+  // The static shapes, then each instrument's capsules (in id order) at its current pose: the
+  // shapes contacts().shape refers to.
+  const std::vector<Shape>& collisionShapes() const { return collisionShapes_; }
+  // The instrument id a collision shape belongs to, -1 for a static shape.
+  int shapeOwner(int collisionShape) const { return shapeOwner_[collisionShape]; }
+
   // Advances by one time step and reports its health. Events of this step are in breakEvents().
   StepReport step();
 
@@ -54,8 +74,10 @@ class World {
     std::vector<std::vector<ThreadNode>> nodes;
     std::vector<std::vector<Real>> tensions;
     std::map<std::uint64_t, Vec3> warmStart;
+    std::map<int, InstrumentState> instruments;
     Real time = 0;
     std::size_t events = 0;
+    std::size_t instrumentEvents = 0;
   };
   Snapshot snapshot() const;
   void restore(const Snapshot& s);
@@ -68,6 +90,18 @@ class World {
   std::pair<Vec3, Vec3> contactTangents(const Contact& c) const;
   void solveContacts(const WorldDef& def, StepReport& report);
   void breakThreads(StepReport& report);
+  // Collision shapes: the static ones, then the instruments' capsules at `poses` (id order),
+  // moving to `next` in h (h = 0: at rest).
+  void buildCollisionShapes(const std::map<int, InstrumentPose>& poses, const std::map<int, InstrumentPose>& next,
+                            Real h);
+  // Contacts of a grasped thread inside the jaws that hold it: the attachment holds it there.
+  void dropHeldContacts();
+  // After a thread split into `thread` and `tail` (numbering of the tail: old segment
+  // `firstTail` is its segment 0): grasps follow the piece; a grasp on `lost` (a removed
+  // segment, or -1) is dropped.
+  void remapGrasps(int thread, int tail, int firstTail, int lost);
+  // Jaw transitions at the end of a step: grasp, release, cut.
+  void updateJaws(const std::map<int, Real>& jawBefore);
   // The contacts' gaps at the end of the step, along their normals: adds them to the report's
   // penetrations and flags the step when one went deeper than allowed.
   void checkEndGaps(const WorldDef& def, StepReport& report) const;
@@ -75,6 +109,14 @@ class World {
   WorldDef def_;
   std::vector<Thread> threads_;
   std::vector<Shape> shapes_;
+  std::map<int, InstrumentState> instruments_;
+  int nextInstrument_ = 0;
+  std::vector<InstrumentEvent> instrumentEvents_;
+  std::vector<Shape> collisionShapes_;
+  std::vector<int> shapeOwner_;
+  std::map<int, InstrumentPose> nextPose_;  // instruments at the end of the (sub)step being solved
+  std::vector<int> graspRows_;             // instrument of each grasp row triple, in row order
+  Real stepEnd_ = 0;                       // time at which the instruments reach their goal [s]
   std::vector<BreakEvent> breakEvents_;
   std::vector<ThreadSolver> solvers_;
   std::vector<char> prepared_;

@@ -189,4 +189,39 @@ Thread Thread::splitAt(int segment) {
   return tail;
 }
 
+Thread Thread::splitAtNode(int node) {
+  Thread tail;
+  tail.material_ = material_;
+  tail.lengthConstraint_ = lengthConstraint_;
+  tail.nodes_.assign(nodes_.begin() + node, nodes_.end());
+  tail.segments_.assign(segments_.begin() + node, segments_.end());
+  nodes_.erase(nodes_.begin() + node + 1, nodes_.end());
+  segments_.erase(segments_.begin() + node, segments_.end());
+
+  const Real before = segments_.back().beam.restLength, after = tail.segments_.front().beam.restLength;
+  const Real keep = before / (before + after);
+  ThreadNode& mine = nodes_.back();
+  ThreadNode& theirs = tail.nodes_.front();
+  mine.mass *= keep;
+  mine.inertia *= keep;
+  theirs.mass *= 1 - keep;
+  theirs.inertia *= 1 - keep;
+
+  auto moveTo = [node](auto& from, auto& to) {
+    for (auto it = from.begin(); it != from.end();) {
+      if (it->node > node) {
+        auto moved = *it;
+        moved.node -= node;
+        to.push_back(moved);
+        it = from.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  };
+  moveTo(loads_, tail.loads_);
+  moveTo(drives_, tail.drives_);
+  return tail;
+}
+
 }  // namespace engine

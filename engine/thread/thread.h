@@ -116,6 +116,11 @@ class Thread {
   // Cuts segment i out: this thread keeps nodes [0, i], the returned one holds the rest, with the
   // loads, drives and clamps of its nodes. The cut segment's tension is released.
   Thread splitAt(int segment);
+  // Cuts the thread at node i (0 < i < nodeCount - 1) without losing material: this thread keeps
+  // nodes [0, i], the returned one nodes [i, end] starting with a copy of node i, so that the two
+  // rest lengths add up to the original. Node i's mass and inertia are shared between the copies
+  // in proportion to the half segments each keeps; loads and drives of nodes after i move.
+  Thread splitAtNode(int node);
 
  private:
   Thread() = default;

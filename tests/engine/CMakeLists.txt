@@ -17,3 +17,6 @@ suturesim_test(engine_topology_test
           topology/surgical_knot_test.cpp
   LIBS suturesim_engine)
 add_subdirectory(scene)
+suturesim_test(engine_rigid_test
+  SOURCES rigid/grasp_test.cpp
+  LIBS suturesim_engine)

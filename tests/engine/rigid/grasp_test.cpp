@@ -1,0 +1,60 @@
+// Grasping: the jaws close on the thread and an attachment (three bilateral rows on the Bezier
+// point p(u)) carries it along with the instrument.
+#include <gtest/gtest.h>
+
+#include "tests/engine/rigid/instrument_fixtures.h"
+
+namespace engine {
+namespace {
+
+// A 4 cm real vicryl 3-0 thread in zero gravity, grasped at its middle by jaws across it, then
+// moved 2 cm sideways at the driver's 0.5 m/s limit: the grasped point follows the jaw.
+TEST(Grasp, GraspedPointFollowsTheJaw) {
+  WorldDef w;
+  w.gravity.setZero();
+  World world(w);
+  ThreadDef d;
+  d.material = test::vicryl30();
+  d.length = 0.04;
+  d.segments = 40;
+  d.start = Vec3(-0.02, 0, 0);
+  world.createThread(d);
+  const int driver = world.addInstrument(test::driverAt(Vec3(1e-4, 0, 0), Vec3::UnitY(), Vec3::UnitZ(), 0.16));
+  InstrumentPose target = world.instrument(driver).pose;
+  target.jaw = 0;
+  world.setInstrumentTarget(driver, target);
+
+  int grasps = 0;
+  for (int s = 0; s < 10; ++s) {
+    world.step();
+    for (const InstrumentEvent& e : world.instrumentEvents()) grasps += e.kind == InstrumentEventKind::Grasp;
+  }
+  ASSERT_EQ(grasps, 1);
+  const Grasp g = world.instrument(driver).grasp;
+  ASSERT_TRUE(g.active());
+  EXPECT_EQ(g.thread, 0);
+  EXPECT_NEAR(g.segment + g.u, 20.0, 0.2);  // the middle, 0.1 mm off the axis of the jaws
+
+  target.tip += Vec3(0, 0, 0.02);
+  world.setInstrumentTarget(driver, target);
+  Real worst = 0;
+  const Real start = world.time();
+  while (world.time() < start + 0.06) {
+    const StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0);
+    ASSERT_FALSE(r.diverged);
+    const InstrumentState& s = world.instrument(driver);
+    ASSERT_TRUE(s.grasp.active());
+    worst = std::max(worst, (test::threadPoint(world.threads()[0], g.segment, g.u) - test::anchorPoint(s)).norm());
+  }
+  const InstrumentState& s = world.instrument(driver);
+  std::printf("grasp: moved %.4f m, grasped point within %.2e m of the jaw, grasp force %.3e N\n",
+              (s.pose.tip - test::driverAt(Vec3(1e-4, 0, 0), Vec3::UnitY(), Vec3::UnitZ(), 0).pose.tip).norm(),
+              worst, s.graspForce);
+  EXPECT_NEAR(s.pose.tip.z(), 0.02, 1e-12);
+  // The contacts' allowance: a tenth of the thread radius, 12.5 um (World::checkEndGaps).
+  EXPECT_LT(worst, 0.1 * 0.5 * d.material.collisionDiameter);
+}
+
+}  // namespace
+}  // namespace engine

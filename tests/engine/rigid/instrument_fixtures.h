@@ -1,0 +1,42 @@
+#pragma once
+// Instrument poses and thread point queries shared by the instrument tests.
+
+#include "engine/collision/contact.h"
+#include "engine/math/bezier.h"
+#include "tests/engine/solver/thread_fixtures.h"
+
+namespace engine::test {
+
+// An orientation whose x axis (the jaws) is `jaw` and whose z axis (the opening) is `open`.
+inline Quat jawFrame(const Vec3& jaw, const Vec3& open) {
+  Mat3 R;
+  R.col(0) = jaw.normalized();
+  R.col(2) = open.normalized();
+  R.col(1) = R.col(2).cross(R.col(0));
+  return Quat(R);
+}
+
+// A needle driver whose jaws' middle axis runs along `jaw` through `point` (at mid-jaw), open
+// by `angle`.
+inline InstrumentDef driverAt(const Vec3& point, const Vec3& jaw, const Vec3& open, Real angle) {
+  InstrumentDef d;
+  d.pose.orientation = jawFrame(jaw, open);
+  d.pose.tip = point + 0.5 * d.geometry.jawLength * jaw.normalized();
+  d.pose.jaw = angle;
+  return d;
+}
+
+// The world position of a thread point.
+inline Vec3 threadPoint(const Thread& t, int segment, Real u) { return contactCurve(t, segment, false).position(u); }
+
+// The world position of an instrument's grasp anchor.
+inline Vec3 anchorPoint(const InstrumentState& s) { return s.pose.tip + s.pose.orientation * s.grasp.anchor; }
+
+inline Vec3 centreOfMass(const Thread& t) {
+  Vec3 c = Vec3::Zero();
+  Real m = 0;
+  for (const ThreadNode& n : t.nodes()) c += n.mass * n.x, m += n.mass;
+  return c / m;
+}
+
+}  // namespace engine::test
