@@ -56,7 +56,6 @@ Real slid(Real ratio, Real duration) {
     const StepReport r = world.step();
     EXPECT_EQ(r.nanCount, 0);
     EXPECT_FALSE(r.diverged);
-    if (world.stepCount() == 1) for (const Contact& c : world.contacts()) std::printf("C seg %d u %.2f shape %d gap %.3e n %.2f %.2f %.2f imp %.3e\n", c.a.segment, c.a.u, c.shape, c.gap, c.normal.x(), c.normal.y(), c.normal.z(), c.impulse(0));
     penetration = std::max(penetration, r.maxShapePenetration);
     force = world.instrument(driver).contactForce;
     // Slid off: a free thread pulled by newtons flies; the slip is what was to be seen.
