@@ -18,5 +18,6 @@ suturesim_test(engine_topology_test
   LIBS suturesim_engine)
 add_subdirectory(scene)
 suturesim_test(engine_rigid_test
-  SOURCES rigid/grasp_test.cpp rigid/release_test.cpp rigid/jaw_wrap_test.cpp
+  SOURCES rigid/grasp_test.cpp rigid/release_test.cpp rigid/jaw_wrap_test.cpp rigid/cut_test.cpp
+          rigid/moving_contact_test.cpp
   LIBS suturesim_engine)

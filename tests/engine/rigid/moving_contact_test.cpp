@@ -1,0 +1,64 @@
+// Contacts on a moving surface: the gap closes relative to the surface and friction acts on the
+// relative sliding (Jourdes 2022, section 3.4, with the shape point's velocity in the targets).
+#include <gtest/gtest.h>
+
+#include "tests/engine/rigid/instrument_fixtures.h"
+
+namespace engine {
+namespace {
+
+// A 2 cm thread lying across a driver's horizontal 8 mm shaft (axis y), under gravity; the
+// shaft rises at its 0.1 m/s speed limit (a target 1 m above): the thread is lifted with it,
+// never through it, and where it touches it moves with the shaft.
+TEST(MovingContact, ThreadOnARisingCapsuleIsLifted) {
+  WorldDef w;
+  World world(w);
+  InstrumentDef def;
+  def.maxSpeed = 0.1;
+  def.pose.orientation = test::jawFrame(Vec3::UnitY(), Vec3::UnitZ());
+  // The shaft's middle crosses y = 0: it spans local x in [-jaw - r - length, -jaw - r].
+  const InstrumentGeometry& g = def.geometry;
+  def.pose.tip = Vec3(0, g.jawLength + g.shaftRadius + 0.5 * g.shaftLength, 0);
+  const int driver = world.addInstrument(def);
+
+  ThreadDef d;
+  d.material = test::vicryl30();
+  const Real r = 0.5 * d.material.collisionDiameter;
+  d.length = 0.02;
+  d.segments = 20;
+  d.start = Vec3(-0.01, 0, g.shaftRadius + r);
+  world.createThread(d);
+  InstrumentPose up = def.pose;
+  up.tip.z() += 1;
+  world.setInstrumentTarget(driver, up);
+
+  Real lowest = 1, penetration = 0;
+  while (world.time() < 0.2 - 0.5 * w.timeStep) {
+    const StepReport rep = world.step();
+    ASSERT_EQ(rep.nanCount, 0);
+    ASSERT_FALSE(rep.diverged);
+    penetration = std::max(penetration, rep.maxShapePenetration);
+    const Real axis = world.instrument(driver).pose.tip.z();
+    lowest = std::min(lowest, world.threads()[0].nodes()[10].x.z() - axis - g.shaftRadius - r);
+  }
+  const InstrumentState& s = world.instrument(driver);
+  const ThreadNode& middle = world.threads()[0].nodes()[10];
+  std::printf("moving contact: shaft rose %.4f m, thread middle %.4f m; middle at %.2e m off the surface at worst, "
+              "velocity (%.2e, %.2e, %.5f) m/s, max penetration %.2e m, contact force %.3e N\n",
+              s.pose.tip.z(), middle.x.z() - d.start.z(), lowest, middle.v.x(), middle.v.y(), middle.v.z(), penetration,
+              s.contactForce);
+  EXPECT_NEAR(s.pose.tip.z(), 0.02, 1e-9);  // 0.1 m/s for 0.2 s
+  EXPECT_NEAR(middle.x.z() - d.start.z(), 0.02, 0.1 * r);
+  // No tunnelling: the contacts' allowance, a tenth of the thread radius.
+  EXPECT_GT(lowest, -0.1 * r);
+  EXPECT_LT(penetration, 0.1 * r);
+  // At the contact the thread moves with the surface: 0.1 m/s up, no sliding.
+  EXPECT_NEAR(middle.v.z(), 0.1, 1e-3 * 0.1);
+  EXPECT_LT(std::hypot(middle.v.x(), middle.v.y()), 1e-3 * 0.1);
+  // It carries the thread's weight (and more while the hanging ends are accelerated up).
+  const Real weight = d.material.linearDensity() * d.length * 9.81;
+  EXPECT_GT(s.contactForce, 0.9 * weight);
+}
+
+}  // namespace
+}  // namespace engine
