@@ -60,5 +60,41 @@ TEST(MovingContact, ThreadOnARisingCapsuleIsLifted) {
   EXPECT_GT(s.contactForce, 0.9 * weight);
 }
 
+// The same shaft sliding along its own axis at 0.05 m/s: friction (mu 0.3) drags the thread
+// along until it moves with the surface (at most mu g = 2.9 m/s^2: 17 ms to catch up), then it
+// rides without sliding.
+TEST(MovingContact, FrictionDragsTheThreadAlongASlidingCapsule) {
+  WorldDef w;
+  World world(w);
+  InstrumentDef def;
+  def.maxSpeed = 0.05;
+  def.pose.orientation = test::jawFrame(Vec3::UnitY(), Vec3::UnitZ());
+  const InstrumentGeometry& g = def.geometry;
+  def.pose.tip = Vec3(0, g.jawLength + g.shaftRadius + 0.5 * g.shaftLength, 0);
+  const int driver = world.addInstrument(def);
+  ThreadDef d;
+  d.material = test::vicryl30();
+  const Real r = 0.5 * d.material.collisionDiameter;
+  d.length = 0.02;
+  d.segments = 20;
+  d.start = Vec3(-0.01, 0, g.shaftRadius + r);
+  world.createThread(d);
+  InstrumentPose along = def.pose;
+  along.tip.y() += 1;
+  world.setInstrumentTarget(driver, along);
+  Real caughtUp = -1;
+  while (world.time() < 0.1 - 0.5 * w.timeStep) {
+    ASSERT_EQ(world.step().nanCount, 0);
+    if (caughtUp < 0 && world.threads()[0].nodes()[10].v.y() > 0.999 * 0.05) caughtUp = world.time();
+  }
+  const ThreadNode& middle = world.threads()[0].nodes()[10];
+  std::printf("sliding capsule: thread middle caught up at %.3f s (mu g: %.3f s), velocity y %.5f m/s\n", caughtUp,
+              0.05 / (0.3 * 9.81), middle.v.y());
+  // Not faster than friction allows (the hanging ends load the contact a little more).
+  EXPECT_GT(caughtUp, 0.8 * 0.05 / (0.3 * 9.81));
+  EXPECT_LT(caughtUp, 0.06);
+  EXPECT_NEAR(middle.v.y(), 0.05, 1e-3 * 0.05);
+}
+
 }  // namespace
 }  // namespace engine
