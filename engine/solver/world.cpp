@@ -438,6 +438,7 @@ StepReport World::merge(const StepReport& a, const StepReport& b) {
   r.maxShapePenetration = std::max(a.maxShapePenetration, b.maxShapePenetration);
   r.contactOverrun = a.contactOverrun || b.contactOverrun;
   r.substeps = a.substeps + b.substeps;
+  r.maxGraspError = std::max(a.maxGraspError, b.maxGraspError);
   return r;
 }
 
@@ -509,7 +510,13 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
       if (n.v.norm() > kDivergenceSpeed) report.diverged = true;
   }
   time_ += def.timeStep;
-  for (auto& [id, s] : instruments_) s.pose = nextPose_.at(id);
+  for (auto& [id, s] : instruments_) {
+    s.pose = nextPose_.at(id);
+    const Grasp& g = s.grasp;
+    if (!g.active()) continue;
+    const Vec3 p = contactCurve(threads_[g.thread], g.segment, def.contact.polyline).position(g.u);
+    report.maxGraspError = std::max(report.maxGraspError, (p - (s.pose.tip + s.pose.orientation * g.anchor)).norm());
+  }
   buildCollisionShapes({}, {}, 0);
   checkEndGaps(def, report);
 

@@ -48,7 +48,39 @@ std::optional<FrsDomeKnotWorld> buildFrsDomeKnotWorld(const FrsDomeKnotConfig& c
   const engine::Vec3 direction = (centres[1] - centres[0]).normalized();
   w.thread.direction = direction;
   w.thread.start = 0.5 * (centres[0] + centres[1]) - 0.5 * c.threadLength * direction;
+
+  // Ports above the dome: each instrument comes down at its point of the thread, tilted along
+  // the thread, its jaws closing across it (their opening axis perpendicular to it).
+  const engine::Vec3 up = engine::Vec3::UnitZ();
+  const engine::Vec3 end = w.thread.start + c.threadLength * direction;
+  auto at = [&](engine::InstrumentKind kind, const engine::Vec3& point, const engine::Vec3& lean, engine::Real height) {
+    engine::InstrumentDef d;
+    d.kind = kind;
+    const engine::Vec3 jaw = (-up + 0.5 * lean).normalized();
+    engine::Vec3 open = jaw.cross(direction);
+    open = open.norm() > 1e-9 ? engine::Vec3(open.normalized()) : jaw.unitOrthogonal();
+    engine::Mat3 R;
+    R << jaw, open.cross(jaw), open;
+    d.pose.orientation = engine::Quat(R);
+    d.pose.tip = point + height * up;
+    d.pose.jaw = kJawOpen;
+    return d;
+  };
+  w.instruments[static_cast<int>(Instrument::LeftDriver)] =
+      at(engine::InstrumentKind::NeedleDriver, w.thread.start, direction, 0.02);
+  w.instruments[static_cast<int>(Instrument::RightDriver)] =
+      at(engine::InstrumentKind::NeedleDriver, end, -direction, 0.02);
+  w.instruments[static_cast<int>(Instrument::Scissors)] =
+      at(engine::InstrumentKind::Scissors, 0.5 * (centres[0] + centres[1]), engine::Vec3::Zero(), 0.03);
   return w;
+}
+
+std::array<int, kInstrumentCount> populateWorld(const FrsDomeKnotWorld& w, engine::World& world) {
+  world.createThread(w.thread);
+  for (const engine::Shape& s : w.shapes) world.addShape(s);
+  std::array<int, kInstrumentCount> ids{};
+  for (int i = 0; i < kInstrumentCount; ++i) ids[i] = world.addInstrument(w.instruments[i]);
+  return ids;
 }
 
 }  // namespace exercises

@@ -46,6 +46,8 @@ TEST(Grasp, GraspedPointFollowsTheJaw) {
     const InstrumentState& s = world.instrument(driver);
     ASSERT_TRUE(s.grasp.active());
     worst = std::max(worst, (test::threadPoint(world.threads()[0], g.segment, g.u) - test::anchorPoint(s)).norm());
+    EXPECT_NEAR(r.maxGraspError, (test::threadPoint(world.threads()[0], g.segment, g.u) - test::anchorPoint(s)).norm(),
+                1e-15);
   }
   const InstrumentState& s = world.instrument(driver);
   std::printf("grasp: moved %.4f m, grasped point within %.2e m of the jaw, grasp force %.3e N\n",
@@ -54,6 +56,59 @@ TEST(Grasp, GraspedPointFollowsTheJaw) {
   EXPECT_NEAR(s.pose.tip.z(), 0.02, 1e-12);
   // The contacts' allowance: a tenth of the thread radius, 12.5 um (World::checkEndGaps).
   EXPECT_LT(worst, 0.1 * 0.5 * d.material.collisionDiameter);
+}
+
+// A thread clamped at one end, grasped at the other and pulled straight away at 0.5 m/s: it
+// breaks at rupture (compliant, so that the tension is E A times the strain: a rigid thread
+// between a clamp and a kinematic jaw has no finite answer), and the grasp either follows the free piece it holds or, if the grasped
+// segment broke, is dropped with a Drop event.
+TEST(Grasp, BrokenThreadMovesOrDropsTheGrasp) {
+  WorldDef w;
+  w.gravity.setZero();
+  World world(w);
+  ThreadDef d;
+  d.material = test::vicryl30();
+  d.length = 0.02;
+  d.segments = 10;
+  d.compliant = true;
+  d.clamps.push_back({0, true, true});
+  world.createThread(d);
+  const int driver = world.addInstrument(test::driverAt(Vec3(0.02, 0, 0), Vec3::UnitY(), Vec3::UnitZ(), 0.16));
+  InstrumentPose target = world.instrument(driver).pose;
+  target.jaw = 0;
+  world.setInstrumentTarget(driver, target);
+  for (int s = 0; s < 3; ++s) world.step();
+  ASSERT_TRUE(world.instrument(driver).grasp.active());
+  target.tip.x() += 0.01;
+  world.setInstrumentTarget(driver, target);
+  int drops = 0;
+  std::vector<BreakEvent> breaks;
+  for (int s = 0; s < 40 && breaks.empty(); ++s) {
+    const StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0);
+    breaks = world.breakEvents();
+    for (const InstrumentEvent& e : world.instrumentEvents()) drops += e.kind == InstrumentEventKind::Drop;
+  }
+  ASSERT_EQ(breaks.size(), 1u);
+  // Strain grows by 0.5 mm / 2 cm = 2.5% (8.6 N) per step: broken within a step of 17.4 N.
+  EXPECT_GT(breaks[0].tension, d.material.ruptureForce);
+  EXPECT_LT(breaks[0].tension, d.material.ruptureForce + 0.03 * d.material.axialStiffness());
+  const Grasp& g = world.instrument(driver).grasp;
+  std::printf("grasp: thread broke at segment %d at %.2f N; grasp %s\n", breaks[0].segment, breaks[0].tension,
+              g.active() ? "moved to the free piece" : "dropped");
+  if (breaks[0].segment == 9) {
+    EXPECT_EQ(drops, 1);
+    EXPECT_FALSE(g.active());
+  } else {
+    EXPECT_EQ(drops, 0);
+    ASSERT_TRUE(g.active());
+    EXPECT_EQ(g.thread, breaks[0].newThread);
+    EXPECT_EQ(g.segment, 9 - breaks[0].segment - 1);
+    for (int s = 0; s < 10; ++s) world.step();
+    EXPECT_LT((test::threadPoint(world.threads()[g.thread], g.segment, g.u) - test::anchorPoint(world.instrument(driver)))
+                  .norm(),
+              1e-6);
+  }
 }
 
 }  // namespace

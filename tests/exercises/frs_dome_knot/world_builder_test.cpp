@@ -60,5 +60,32 @@ TEST(FrsDomeKnotWorld, ThreadSettlesOnTheEyelets) {
   EXPECT_GT(mid.norm(), 0.090 + 0.001) << mid.transpose();
 }
 
+// The instruments start open, clear of the dome, the rings and the thread, and stay so while the
+// thread settles; each can reach down to its point of the thread.
+TEST(FrsDomeKnotWorld, InstrumentsStartClearAboveTheThread) {
+  FrsDomeKnotWorld w = build();
+  w.thread.segments = 30;
+  for (const engine::InstrumentDef& d : w.instruments) EXPECT_EQ(engine::validateInstrumentDef(d), "");
+  EXPECT_EQ(w.instruments[static_cast<int>(Instrument::Scissors)].kind, engine::InstrumentKind::Scissors);
+  engine::World world(w.def);
+  const std::array<int, kInstrumentCount> ids = populateWorld(w, world);
+  ASSERT_EQ(world.collisionShapes().size(), w.shapes.size() + 3 * kInstrumentCount);
+  // Every capsule's axis, sampled, is farther from each static shape than its radius.
+  for (std::size_t k = w.shapes.size(); k < world.collisionShapes().size(); ++k) {
+    const engine::Shape& c = world.collisionShapes()[k];
+    for (int j = -10; j <= 10; ++j) {
+      const engine::Vec3 x = c.pose.toWorld(engine::Vec3(0, 0, c.halfLength * j / 10.0));
+      for (const engine::Shape& s : w.shapes) EXPECT_GT(s.closest(x).distance, c.radius) << "capsule " << k;
+    }
+  }
+  for (int i = 0; i < 60; ++i) ASSERT_EQ(world.step().nanCount, 0);
+  for (int id : ids) {
+    EXPECT_EQ(world.instrument(id).contactForce, 0);
+    EXPECT_EQ(world.instrument(id).pose.jaw, kJawOpen);
+  }
+  const engine::Vec3 tip = world.instrument(ids[static_cast<int>(Instrument::LeftDriver)]).pose.tip;
+  EXPECT_NEAR((tip - w.thread.start).z(), 0.02, 1e-12);
+}
+
 }  // namespace
 }  // namespace exercises
