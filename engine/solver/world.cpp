@@ -62,7 +62,7 @@ int World::createThread(const ThreadDef& def) {
 
 int World::addShape(const Shape& shape) {
   shapes_.push_back(shape);
-  buildCollisionShapes({}, {}, 0);
+  buildCollisionShapes({}, 0);
   return static_cast<int>(shapes_.size()) - 1;
 }
 
@@ -73,7 +73,7 @@ int World::addInstrument(const InstrumentDef& def) {
   s.pose.jaw = s.target.jaw = s.goal.jaw = std::clamp<Real>(def.pose.jaw, 0, def.maxJaw);
   const int id = nextInstrument_++;
   instruments_.emplace(id, s);
-  buildCollisionShapes({}, {}, 0);
+  buildCollisionShapes({}, 0);
   return id;
 }
 
@@ -82,20 +82,17 @@ void World::removeInstrument(int id) {
   if (s.grasp.active())
     instrumentEvents_.push_back({time_, InstrumentEventKind::Drop, id, s.grasp.thread, s.grasp.segment, s.grasp.u, -1});
   instruments_.erase(id);
-  buildCollisionShapes({}, {}, 0);
+  buildCollisionShapes({}, 0);
 }
 
 void World::setInstrumentTarget(int id, const InstrumentPose& target) { instruments_.at(id).target = target; }
 
-void World::buildCollisionShapes(const std::map<int, InstrumentPose>& poses, const std::map<int, InstrumentPose>& next,
-                                 Real h) {
+void World::buildCollisionShapes(const std::map<int, InstrumentPose>& next, Real h) {
   collisionShapes_ = shapes_;
   shapeOwner_.assign(shapes_.size(), -1);
   for (const auto& [id, s] : instruments_) {
-    const auto p = poses.find(id);
     const auto q = next.find(id);
-    const InstrumentPose& from = p != poses.end() ? p->second : s.pose;
-    const InstrumentShapes parts = instrumentShapes(s.def, from, q != next.end() ? q->second : from, h);
+    const InstrumentShapes parts = instrumentShapes(s.def, s.pose, q != next.end() ? q->second : s.pose, h);
     collisionShapes_.insert(collisionShapes_.end(), parts.begin(), parts.end());
     shapeOwner_.insert(shapeOwner_.end(), kInstrumentShapes, id);
   }
@@ -339,7 +336,7 @@ StepReport World::step() {
     s.graspForce = s.graspImpulse.norm() / def_.timeStep;
   }
   updateJaws(jawBefore);
-  buildCollisionShapes({}, {}, 0);
+  buildCollisionShapes({}, 0);
   ++steps_;
   report.time = time_;
   return report;
@@ -463,7 +460,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   const Real remaining = stepEnd_ - time_;
   const Real share = remaining > def.timeStep * (1 + 1e-9) ? def.timeStep / remaining : 1;
   for (const auto& [id, s] : instruments_) nextPose_[id] = interpolatePose(s.pose, s.goal, share);
-  buildCollisionShapes({}, nextPose_, def.timeStep);
+  buildCollisionShapes(nextPose_, def.timeStep);
   for (int k = 0; k < K; ++k) {
     const Thread& t = threads_[k];
     for (int i = 0; i < t.segmentCount(); ++i) longest = std::max(longest, t.restLength(i));
@@ -517,7 +514,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
     const Vec3 p = contactCurve(threads_[g.thread], g.segment, def.contact.polyline).position(g.u);
     report.maxGraspError = std::max(report.maxGraspError, (p - (s.pose.tip + s.pose.orientation * g.anchor)).norm());
   }
-  buildCollisionShapes({}, {}, 0);
+  buildCollisionShapes({}, 0);
   checkEndGaps(def, report);
 
   for (const Thread& thread : threads_) {

@@ -90,10 +90,9 @@ class World {
   std::pair<Vec3, Vec3> contactTangents(const Contact& c) const;
   void solveContacts(const WorldDef& def, StepReport& report);
   void breakThreads(StepReport& report);
-  // Collision shapes: the static ones, then the instruments' capsules at `poses` (id order),
-  // moving to `next` in h (h = 0: at rest).
-  void buildCollisionShapes(const std::map<int, InstrumentPose>& poses, const std::map<int, InstrumentPose>& next,
-                            Real h);
+  // Collision shapes: the static ones, then the instruments' capsules at their poses (id order),
+  // moving to `next` in h (h = 0 or no entry: at rest).
+  void buildCollisionShapes(const std::map<int, InstrumentPose>& next, Real h);
   // Contacts of a grasped thread inside the jaws that hold it: the attachment holds it there.
   void dropHeldContacts();
   // After a thread split into `thread` and `tail` (numbering of the tail: old segment
