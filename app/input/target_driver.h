@@ -1,9 +1,11 @@
 #pragma once
-// Instrument targets acting on the world until instruments exist: the left target holds the
-// first node of thread 0, the right target its last node, whenever that target's jaw is closed
-// (grasping). A held node is pinned and moved towards its target each step, at most maxSpeed,
-// through the thread's public node state (the engine has no mutable drive yet); released, it
-// gets its own pinning back. Breaks move the binding to the piece that holds the node.
+// Instrument targets acting on the world. A world with engine instruments bound to the driver
+// (the second constructor) gets the targets as the instruments' targets: the engine moves them
+// within their limits, grasps, releases and cuts. Otherwise (scenes without instruments) the
+// left target holds the first node of thread 0, the right target its last node, whenever that
+// target's jaw is closed (grasping). A held node is pinned and moved towards its target each
+// step, at most maxSpeed, through the thread's public node state; released, it gets its own
+// pinning back. Breaks move the binding to the piece that holds the node.
 
 #include <array>
 
@@ -23,12 +25,18 @@ class TargetDriver {
   double maxSpeed = 0.5;  ///< fastest a held node moves towards its target [m/s]
 
   explicit TargetDriver(const engine::World& world);
+  // Drives the world's instruments: ids in exercises::Instrument order (-1: none).
+  TargetDriver(const engine::World& world, const std::array<int, exercises::kInstrumentCount>& instruments);
 
-  // Targets at the bound nodes, jaws open.
+  // Targets at the bound nodes, jaws open, or at the bound instruments' poses.
   TargetPair initialTargets(const engine::World& world) const;
+  // The instrument driven by instrument target i, or -1.
+  int instrument(exercises::Instrument i) const { return instruments_[static_cast<int>(i)]; }
   // Before World::step().
   void apply(const TargetPair& targets, engine::World& world);
-  // After World::step(), with its break events.
+  // The scissors' target, when an instrument is bound to it.
+  void applyScissors(const InstrumentTarget& target, engine::World& world) const;
+  // After World::step(), with its break events (and the instruments' grasps).
   void afterStep(const engine::World& world);
 
   const NodeBinding& binding(Hand h) const { return hands_[static_cast<int>(h)].binding; }
@@ -41,6 +49,7 @@ class TargetDriver {
     bool ownFixed = false;  ///< the node's pinning before it was held
   };
   std::array<HandState, 2> hands_;
+  std::array<int, exercises::kInstrumentCount> instruments_{-1, -1, -1};
 };
 
 // The needle drivers' targets (in exercises::InstrumentTargets order) at rest on the bound thread

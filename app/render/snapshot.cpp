@@ -41,7 +41,7 @@ WorldSnapshot takeSnapshot(const engine::World& world) {
   s.time = world.time();
   s.steps = world.stepCount();
   s.gravity = world.def().gravity;
-  s.shapes = world.shapes();
+  s.shapes = world.collisionShapes();  // the static shapes, then the instruments' capsules
   s.threads.reserve(world.threads().size());
   for (const engine::Thread& thread : world.threads()) {
     ThreadView v;

@@ -35,7 +35,7 @@ struct WorldSnapshot {
   std::int64_t steps = 0;
   engine::Vec3 gravity = engine::Vec3::Zero();
   std::vector<ThreadView> threads;
-  std::vector<engine::Shape> shapes;
+  std::vector<engine::Shape> shapes;  ///< World::collisionShapes(): static shapes and instrument capsules
   engine::StepReport lastStep;  ///< health of the step that produced this state
   double stepMs = 0;            ///< wall time of that step [ms]
   int breaks = 0;               ///< breaks since the start

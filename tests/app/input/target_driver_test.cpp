@@ -78,5 +78,44 @@ TEST(target_driver, OpenJawsLeaveTheSceneAlone) {
   EXPECT_EQ(a.stateHash(), b.stateHash());
 }
 
+// Bound to an engine instrument, a hand's target drives it: closing the jaw over the thread's
+// end grasps it (the engine's attachment, no node pinning), moving carries it, opening lets go.
+TEST(target_driver, BoundInstrumentGraspsThroughTheEngine) {
+  engine::WorldDef def;
+  def.gravity.setZero();
+  engine::World world(def);
+  engine::ThreadDef t;
+  t.length = 0.02;
+  t.segments = 10;
+  world.createThread(t);
+  engine::InstrumentDef d;
+  // Jaws along -z over the thread's far end, closing across it (opening along y).
+  engine::Mat3 R;
+  R << -engine::Vec3::UnitZ(), -engine::Vec3::UnitX(), engine::Vec3::UnitY();
+  d.pose.orientation = engine::Quat(R);
+  d.pose.tip = engine::Vec3(0.02, 0, -0.005);
+  d.pose.jaw = kJawOpen;
+  const int id = world.addInstrument(d);
+  TargetDriver driver(world, {id, -1, -1});
+  EXPECT_EQ(driver.instrument(exercises::Instrument::LeftDriver), id);
+  exercises::InstrumentTargets targets = restingTargets(driver, world);
+  InstrumentTarget& left = targets[static_cast<int>(exercises::Instrument::LeftDriver)];
+  EXPECT_NEAR((left.position - d.pose.tip).norm(), 0, 1e-15);
+  left.jaw = 0;
+  for (int i = 0; i < 60; ++i) stepWithTargets(driver, targets, world);
+  ASSERT_TRUE(driver.holding(Hand::Left));
+  EXPECT_FALSE(world.threads()[0].nodes().back().fixedPosition);
+  const engine::Grasp g = world.instrument(id).grasp;
+  left.position += engine::Vec3(0, 0, 0.01);
+  for (int i = 0; i < 60; ++i) stepWithTargets(driver, targets, world);
+  const engine::InstrumentState& s = world.instrument(id);
+  EXPECT_NEAR((s.pose.tip - left.position).norm(), 0, 1e-12);
+  const engine::Vec3 held = engine::contactCurve(world.threads()[0], g.segment, false).position(g.u);
+  EXPECT_LT((held - (s.pose.tip + s.pose.orientation * g.anchor)).norm(), 1e-6);
+  left.jaw = kJawOpen;
+  for (int i = 0; i < 30; ++i) stepWithTargets(driver, targets, world);
+  EXPECT_FALSE(driver.holding(Hand::Left));
+}
+
 }  // namespace
 }  // namespace app
