@@ -206,6 +206,8 @@ void SceneParser::parseThreadList(const std::string& key, const YAML::Node& list
           reader_.readBool(v, what + ".position", c.position);
         else if (k == "rotation")
           reader_.readBool(v, what + ".rotation", c.rotation);
+        else if (k == "spin")
+          reader_.readVec3(v, what + ".spin", c.spin);
       });
       t.def.clamps.push_back(c);
     } else if (key == "loads") {

@@ -19,7 +19,7 @@ constexpr std::array<std::string_view, 13> kThread = {
     "start",     "direction", "shape",    "length_constraint",
     "compliant", "clamps",    "loads",    "point_masses",
     "drives"};
-constexpr std::array<std::string_view, 3> kClamp = {"node", "position", "rotation"};
+constexpr std::array<std::string_view, 4> kClamp = {"node", "position", "rotation", "spin"};
 constexpr std::array<std::string_view, 5> kLoad = {"node", "force", "torque", "ramp", "ramp_start"};
 constexpr std::array<std::string_view, 2> kPointMass = {"node", "mass"};
 constexpr std::array<std::string_view, 2> kDrive = {"node", "keyframes"};

@@ -53,6 +53,7 @@ void ThreadSolver::assemble(const Thread& thread, const WorldDef& world, Real t)
     fixedMask_[drive.node].head<3>().setOnes();
     prescribed_[drive.node].head<3>() = (drive.position(tNext) - nodes[drive.node].x) / h;
   }
+  for (const Spin& spin : thread.spins()) prescribed_[spin.node].tail<3>() = spin.rate;
 
   // Elastic forces and stiffness (section 3.2.2), and the length constraint rows (section 3.3).
   const Real stiffnessScale = h * s.dampingStiffness + h * h;

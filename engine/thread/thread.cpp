@@ -48,8 +48,10 @@ std::string validateThreadDef(const ThreadDef& d) {
   }
   const int n = d.segments + 1;
   auto badNode = [n](int node) { const int i = resolveNode(node, n); return i < 0 || i >= n; };
-  for (const Clamp& c : d.clamps)
+  for (const Clamp& c : d.clamps) {
     if (badNode(c.node)) return "clamp node " + std::to_string(c.node) + " is not on the thread";
+    if (!c.spin.allFinite()) return "clamp spin must be finite";
+  }
   for (const PointLoad& l : d.loads) {
     if (badNode(l.node)) return "load node " + std::to_string(l.node) + " is not on the thread";
     if (!finite(l.force) || !finite(l.torque) || !(l.rampTime >= 0) || !(l.rampStart >= 0))
@@ -133,6 +135,7 @@ Thread::Thread(const ThreadDef& d) : material_(d.material), lengthConstraint_(d.
     ThreadNode& node = nodes_[resolveNode(c.node, n)];
     node.fixedPosition |= c.position;
     node.fixedRotation |= c.rotation;
+    if (c.rotation && c.spin != Vec3::Zero()) spins_.push_back({resolveNode(c.node, n), c.spin});
   }
   for (const PointMass& p : d.pointMasses) nodes_[resolveNode(p.node, n)].mass += p.mass;
   for (PointLoad load : d.loads) {
@@ -186,6 +189,7 @@ Thread Thread::splitAt(int segment) {
   };
   moveTo(loads_, tail.loads_);
   moveTo(drives_, tail.drives_);
+  moveTo(spins_, tail.spins_);
   return tail;
 }
 

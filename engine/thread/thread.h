@@ -22,6 +22,13 @@ struct Clamp {
   int node = 0;
   bool position = true;
   bool rotation = true;
+  Vec3 spin = Vec3::Zero();  ///< a rotation clamp turns at this world-frame rate (twisting an end) [rad/s]
+};
+
+// A clamped node's rotation turning at a fixed rate.
+struct Spin {
+  int node = -1;
+  Vec3 rate = Vec3::Zero();  ///< [rad/s]
 };
 
 struct PointLoad {
@@ -106,6 +113,7 @@ class Thread {
   const std::vector<ThreadSegment>& segments() const { return segments_; }
   const std::vector<PointLoad>& loads() const { return loads_; }
   const std::vector<Drive>& drives() const { return drives_; }
+  const std::vector<Spin>& spins() const { return spins_; }
 
   // Current arc length of segment i (Bezier, or chord for a chord-constrained thread) [m].
   Real segmentLength(int i) const;
@@ -126,6 +134,7 @@ class Thread {
   std::vector<ThreadSegment> segments_;
   std::vector<PointLoad> loads_;
   std::vector<Drive> drives_;
+  std::vector<Spin> spins_;
 };
 
 // A node index that may count from the end (-1 is the last of `count` nodes) as an index.
