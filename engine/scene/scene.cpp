@@ -269,6 +269,8 @@ void SceneParser::parseThread(const YAML::Node& map, ThreadEntry& t) {
       lengthValid = reader_.readReal(v, what, t.def.length, isPositive, "be positive");
     } else if (key == "shape") {
       t.shape = readThreadShape(reader_, v, what);
+    } else if (key == "shape_relax_time") {
+      reader_.readReal(v, what, t.def.shapeRelaxTime, isNonNegative, "not be negative");
     } else if (key == "segments") {
       t.segmentsValid = reader_.readInt(v, what, t.def.segments, 1, kMaxSegments);
     } else if (key == "material") {

@@ -14,11 +14,11 @@ constexpr std::array<std::string_view, 13> kScene = {
 constexpr std::array<std::string_view, 8> kSolver = {"method",        "iterations",     "tolerance",
                                                      "stabilization", "damping_mass",   "damping_stiffness",
                                                      "quasi_static",  "constraint_work"};
-constexpr std::array<std::string_view, 13> kThread = {
+constexpr std::array<std::string_view, 14> kThread = {
     "length",    "segments",  "material", "material_overrides",
-    "start",     "direction", "shape",    "length_constraint",
-    "compliant", "clamps",    "loads",    "point_masses",
-    "drives"};
+    "start",     "direction", "shape",    "shape_relax_time",
+    "length_constraint", "compliant", "clamps", "loads",
+    "point_masses", "drives"};
 constexpr std::array<std::string_view, 4> kClamp = {"node", "position", "rotation", "spin"};
 constexpr std::array<std::string_view, 5> kLoad = {"node", "force", "torque", "ramp", "ramp_start"};
 constexpr std::array<std::string_view, 2> kPointMass = {"node", "mass"};

@@ -298,6 +298,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   solvers_.resize(K);
   prepared_.assign(K, 0);
   for (int k = 0; k < K; ++k) {
+    threads_[k].relaxRestShape(time_ + def.timeStep);  // like the loads, at the end of the step
     prepared_[k] = solvers_[k].prepare(threads_[k], def, time_, k);
     report.solverFailed |= !prepared_[k];
   }
@@ -394,9 +395,9 @@ void World::checkEndGaps(const WorldDef& def, StepReport& report) const {
     const Real penetration = std::max<Real>(0, -gap);
     if (c.threadThread()) report.maxThreadPenetration = std::max(report.maxThreadPenetration, penetration);
     else report.maxShapePenetration = std::max(report.maxShapePenetration, penetration);
-    // A resting overlap (the initial sagitta of a wrap) is not this step's doing: only a new
-    // depth beyond the allowance counts.
-    report.contactOverrun |= penetration > allowed && c.gap - gap > allowed;
+    // Beyond the allowance and deeper than at the start (by more than round-off and the sway of
+    // a resting contact): a resting overlap, the initial sagitta of a wrap, is not this step's.
+    report.contactOverrun |= penetration > allowed && c.gap - gap > 0.1 * allowed;
   }
 }
 

@@ -31,6 +31,7 @@ Vec3 Drive::position(Real t) const {
 std::string validateThreadDef(const ThreadDef& d) {
   const Material& m = d.material;
   if (!(d.length > 0) || !std::isfinite(d.length)) return "thread length must be positive";
+  if (!(d.shapeRelaxTime >= 0) || !std::isfinite(d.shapeRelaxTime)) return "shape relax time must not be negative";
   if (d.segments < 1) return "thread needs at least one segment";
   if (!(m.diameter > 0)) return "material diameter must be positive";
   if (!(m.collisionDiameter > 0)) return "material collision diameter must be positive";
@@ -130,6 +131,14 @@ Thread::Thread(const ThreadDef& d) : material_(d.material), lengthConstraint_(d.
   seg.beam = BeamElement::make(material_, rest0, rest1, l, axialInBeam);
   seg.compliance = d.compliant ? l / material_.axialStiffness() : 0;
   segments_.assign(d.segments, seg);
+  if (d.shapeRelaxTime > 0) {
+    shapeRelaxTime_ = d.shapeRelaxTime;
+    for (int i = 0; i < d.segments; ++i) {
+      const NodeFrame a = nodes_[i].frame(), b = nodes_[i + 1].frame();
+      initialRest_.push_back(localCoordinates(corotationalFrame(segmentCurve(a, b, l), a, b), a, b));
+    }
+    relaxRestShape(0);
+  }
 
   for (const Clamp& c : d.clamps) {
     ThreadNode& node = nodes_[resolveNode(c.node, n)];
@@ -164,6 +173,18 @@ Real Thread::elasticEnergy() const {
   return e;
 }
 
+void Thread::relaxRestShape(Real t) {
+  if (initialRest_.empty()) return;
+  const Real straight = std::min<Real>(1, t / shapeRelaxTime_);
+  // The straight rest data, the same for every element (see the constructor).
+  const NodeFrame rest0{Vec3::Zero(), Mat3::Identity()};
+  const NodeFrame rest1{Vec3(restLength(0), 0, 0), Mat3::Identity()};
+  const Vec12 straightRest = localCoordinates(corotationalFrame(segmentCurve(rest0, rest1, restLength(0)), rest0, rest1), rest0, rest1);
+  for (int i = 0; i < segmentCount(); ++i)
+    segments_[i].beam.restLocal = (1 - straight) * initialRest_[i] + straight * straightRest;
+  if (straight >= 1) initialRest_.clear();
+}
+
 Thread Thread::splitAt(int segment) {
   Thread tail;
   tail.material_ = material_;
@@ -171,6 +192,11 @@ Thread Thread::splitAt(int segment) {
   const int first = segment + 1;
   tail.nodes_.assign(nodes_.begin() + first, nodes_.end());
   tail.segments_.assign(segments_.begin() + first, segments_.end());
+  if (!initialRest_.empty()) {
+    tail.initialRest_.assign(initialRest_.begin() + first, initialRest_.end());
+    tail.shapeRelaxTime_ = shapeRelaxTime_;
+    initialRest_.resize(segment);
+  }
   nodes_.erase(nodes_.begin() + first, nodes_.end());
   segments_.erase(segments_.begin() + segment, segments_.end());
 

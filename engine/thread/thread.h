@@ -72,6 +72,11 @@ struct ThreadDef {
   std::vector<Vec3> centerline;
   LengthConstraintKind lengthConstraint = LengthConstraintKind::Bezier;
   bool compliant = false;  ///< constraint compliance C = L / (E A) (real axial behaviour) or rigid
+  // When positive, the thread starts stress-free in its initial shape (the rest shape is the
+  // initial one, as a suture taken from its package keeps its coils) and its rest shape relaxes
+  // linearly to straight over this time [s]. An initial shape far from equilibrium (a pre-tied
+  // knot in a stiff thread) is otherwise released all at once in the first step.
+  Real shapeRelaxTime = 0;
   std::vector<Clamp> clamps;
   std::vector<PointLoad> loads;
   std::vector<PointMass> pointMasses;
@@ -121,6 +126,9 @@ class Thread {
   // Elastic energy of the beams and of compliant constraints [J].
   Real elasticEnergy() const;
 
+  // Sets the rest shape for time t (ThreadDef::shapeRelaxTime); no effect once it is straight.
+  void relaxRestShape(Real t);
+
   // Cuts segment i out: this thread keeps nodes [0, i], the returned one holds the rest, with the
   // loads, drives and clamps of its nodes. The cut segment's tension is released.
   Thread splitAt(int segment);
@@ -135,6 +143,9 @@ class Thread {
   std::vector<PointLoad> loads_;
   std::vector<Drive> drives_;
   std::vector<Spin> spins_;
+  // Rest coordinates of each element in the initial shape, while it relaxes (else empty).
+  std::vector<Vec12> initialRest_;
+  Real shapeRelaxTime_ = 0;
 };
 
 // A node index that may count from the end (-1 is the last of `count` nodes) as an index.
