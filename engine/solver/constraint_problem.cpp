@@ -80,21 +80,20 @@ int solveBoxQp(const MatX& W, const VecX& c, const VecX& lo, const VecX& hi, Vec
   }
   const Real floor = 1e-10 * W.diagonal().maxCoeff();  // coincident contacts make W singular
   UpdatedCholesky factor(W, floor);
-  for (int i = 0; i < n; ++i)
+  // W x_H, the held rows' pull, kept up to date as rows are held or freed (O(n) each).
+  VecX pull = VecX::Zero(n);
+  for (int i = 0; i < n; ++i) {
     if (state[i] == 0) factor.add(i);
+    else pull += W.col(i) * x(i);
+  }
   int it = 0;
   for (; it < maxIterations; ++it) {
     const std::vector<int>& freeRows = factor.rows();
     const int f = static_cast<int>(freeRows.size());
     VecX target = x;
     if (f > 0) {
-      // The held rows' pull on the free ones: W_FH x_H = W_F x - W_FF x_F.
       VecX rhs(f);
-      for (int a = 0; a < f; ++a) {
-        rhs(a) = -c(freeRows[a]);
-        for (int j = 0; j < n; ++j)
-          if (state[j] != 0) rhs(a) -= W(freeRows[a], j) * x(j);
-      }
+      for (int a = 0; a < f; ++a) rhs(a) = -c(freeRows[a]) - pull(freeRows[a]);
       factor.solve(rhs);
       for (int a = 0; a < f; ++a) target(freeRows[a]) = rhs(a);
     }
@@ -116,6 +115,7 @@ int solveBoxQp(const MatX& W, const VecX& c, const VecX& lo, const VecX& hi, Vec
       x(blocking) = target(blocking) < lo(blocking) ? lo(blocking) : hi(blocking);
       state[blocking] = target(blocking) < lo(blocking) ? -1 : 1;
       factor.remove(blocking);
+      pull += W.col(blocking) * x(blocking);
       continue;
     }
     // At the free optimum: release the held row whose multiplier has the wrong sign most.
@@ -130,6 +130,7 @@ int solveBoxQp(const MatX& W, const VecX& c, const VecX& lo, const VecX& hi, Vec
     if (release < 0 || worst <= 1e-14 * (x.cwiseAbs().maxCoeff() + 1e-300)) break;
     state[release] = 0;
     factor.add(release);
+    pull -= W.col(release) * x(release);
   }
   return it + 1;
 }

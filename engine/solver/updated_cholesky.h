@@ -35,11 +35,14 @@ class UpdatedCholesky {
   void remove(int i) {
     const int f = static_cast<int>(rows_.size());
     const int p = static_cast<int>(std::find(rows_.begin(), rows_.end(), i) - rows_.begin());
-    for (int r = p; r + 1 < f; ++r) L_.row(r).head(f) = L_.row(r + 1).head(f);
-    L_.row(f - 1).head(f).setZero();
+    // Column by column (L is column-major); row r of a lower triangle ends at column r.
+    for (int c = 0; c < f; ++c) {
+      for (int r = std::max(p, c - 1); r + 1 < f; ++r) L_(r, c) = L_(r + 1, c);
+      L_(f - 1, c) = 0;
+    }
     for (int j = p; j + 1 < f; ++j) {
       const Real a = L_(j, j), b = L_(j, j + 1);
-      const Real r = std::hypot(a, b);
+      const Real r = std::sqrt(a * a + b * b);
       if (r == 0) continue;
       const Real c = a / r, s = b / r;
       for (int k = j; k + 1 < f; ++k) {
