@@ -206,6 +206,8 @@ void SceneParser::parseThreadList(const std::string& key, const YAML::Node& list
           reader_.readBool(v, what + ".position", c.position);
         else if (k == "rotation")
           reader_.readBool(v, what + ".rotation", c.rotation);
+        else if (k == "spin")
+          reader_.readVec3(v, what + ".spin", c.spin);
       });
       t.def.clamps.push_back(c);
     } else if (key == "loads") {
@@ -267,6 +269,8 @@ void SceneParser::parseThread(const YAML::Node& map, ThreadEntry& t) {
       lengthValid = reader_.readReal(v, what, t.def.length, isPositive, "be positive");
     } else if (key == "shape") {
       t.shape = readThreadShape(reader_, v, what);
+    } else if (key == "shape_relax_time") {
+      reader_.readReal(v, what, t.def.shapeRelaxTime, isNonNegative, "not be negative");
     } else if (key == "segments") {
       t.segmentsValid = reader_.readInt(v, what, t.def.segments, 1, kMaxSegments);
     } else if (key == "material") {

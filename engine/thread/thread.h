@@ -22,6 +22,13 @@ struct Clamp {
   int node = 0;
   bool position = true;
   bool rotation = true;
+  Vec3 spin = Vec3::Zero();  ///< a rotation clamp turns at this world-frame rate (twisting an end) [rad/s]
+};
+
+// A clamped node's rotation turning at a fixed rate.
+struct Spin {
+  int node = -1;
+  Vec3 rate = Vec3::Zero();  ///< [rad/s]
 };
 
 struct PointLoad {
@@ -65,6 +72,11 @@ struct ThreadDef {
   std::vector<Vec3> centerline;
   LengthConstraintKind lengthConstraint = LengthConstraintKind::Bezier;
   bool compliant = false;  ///< constraint compliance C = L / (E A) (real axial behaviour) or rigid
+  // When positive, the thread starts stress-free in its initial shape (the rest shape is the
+  // initial one, as a suture taken from its package keeps its coils) and its rest shape relaxes
+  // linearly to straight over this time [s]. An initial shape far from equilibrium (a pre-tied
+  // knot in a stiff thread) is otherwise released all at once in the first step.
+  Real shapeRelaxTime = 0;
   std::vector<Clamp> clamps;
   std::vector<PointLoad> loads;
   std::vector<PointMass> pointMasses;
@@ -106,6 +118,7 @@ class Thread {
   const std::vector<ThreadSegment>& segments() const { return segments_; }
   const std::vector<PointLoad>& loads() const { return loads_; }
   const std::vector<Drive>& drives() const { return drives_; }
+  const std::vector<Spin>& spins() const { return spins_; }
 
   // Current arc length of segment i (Bezier, or chord for a chord-constrained thread) [m].
   Real segmentLength(int i) const;
@@ -113,13 +126,16 @@ class Thread {
   // Elastic energy of the beams and of compliant constraints [J].
   Real elasticEnergy() const;
 
+  // Sets the rest shape for time t (ThreadDef::shapeRelaxTime); no effect once it is straight.
+  void relaxRestShape(Real t);
+
   // Cuts segment i out: this thread keeps nodes [0, i], the returned one holds the rest, with the
   // loads, drives and clamps of its nodes. The cut segment's tension is released.
   Thread splitAt(int segment);
   // Cuts the thread at node i (0 < i < nodeCount - 1) without losing material: this thread keeps
   // nodes [0, i], the returned one nodes [i, end] starting with a copy of node i, so that the two
   // rest lengths add up to the original. Node i's mass and inertia are shared between the copies
-  // in proportion to the half segments each keeps; loads and drives of nodes after i move.
+  // in proportion to the half segments each keeps; loads, drives and spins of nodes after i move.
   Thread splitAtNode(int node);
 
  private:
@@ -131,6 +147,10 @@ class Thread {
   std::vector<ThreadSegment> segments_;
   std::vector<PointLoad> loads_;
   std::vector<Drive> drives_;
+  std::vector<Spin> spins_;
+  // Rest coordinates of each element in the initial shape, while it relaxes (else empty).
+  std::vector<Vec12> initialRest_;
+  Real shapeRelaxTime_ = 0;
 };
 
 // A node index that may count from the end (-1 is the last of `count` nodes) as an index.
