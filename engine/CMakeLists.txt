@@ -14,6 +14,7 @@ add_library(suturesim_engine
   collision/segment_bvh.cpp
   collision/shape.cpp
   collision/triangle_mesh.cpp
+  xpbd/cosserat_rod.cpp
 )
 target_include_directories(suturesim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suturesim_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)

@@ -12,3 +12,6 @@ suturesim_test(engine_collision_test
   SOURCES collision/closest_point_test.cpp
   LIBS suturesim_engine)
 add_subdirectory(scene)
+suturesim_test(engine_xpbd_test
+  SOURCES xpbd/cosserat_rod_test.cpp
+  LIBS suturesim_engine)
