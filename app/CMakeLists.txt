@@ -54,6 +54,11 @@ add_library(suturesim_app
   run_report.cpp
   run_command.cpp
   validate_command.cpp
+  bench/bench_case.cpp
+  bench/bench_sweep.cpp
+  bench/bench_csv.cpp
+  bench/bench_plot.cpp
+  bench/bench_command.cpp
   window/simulation_loop.cpp
   window/window_session.cpp
   window/ui_panel.cpp

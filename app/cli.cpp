@@ -39,6 +39,41 @@ bool parseSeconds(const std::string& s, double& out) {
   return true;
 }
 
+// bench [--quick] [--csv OUT.csv] [--plot OUT.png]
+CliParse parseBench(const std::vector<std::string>& args) {
+  CliOptions o;
+  o.command = Command::Bench;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    std::string arg = args[i], value;
+    bool haveValue = false;
+    if (const std::size_t eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+      haveValue = true;
+    }
+    if (arg == "-h" || arg == "--help") {
+      CliOptions help;
+      return CliParse{help, {}};
+    }
+    if (arg == "--quick") {
+      if (haveValue) return fail("--quick takes no value");
+      o.quick = true;
+      continue;
+    }
+    if (arg != "--csv" && arg != "--plot") {
+      if (!arg.empty() && arg[0] == '-') return fail("bench: unknown option '" + arg + "' (try 'suturesim --help')");
+      return fail("bench: unexpected argument '" + arg + "' (bench takes no scene)");
+    }
+    if (!haveValue) {
+      if (i + 1 >= args.size()) return fail("bench: option '" + arg + "' needs a value");
+      value = args[++i];
+    }
+    if (value.empty()) return fail(arg + ": the path is empty");
+    (arg == "--csv" ? o.csv : o.plot) = value;
+  }
+  return CliParse{o, {}};
+}
+
 }  // namespace
 
 std::string usageText() {
@@ -52,6 +87,9 @@ std::string usageText() {
          "        window; the session's report is written when the window closes.\n"
          "  validate SCENE [--set key=value ...]\n"
          "        check the scene file; print every problem as file:line:column: message\n"
+         "  bench [--quick] [--csv OUT.csv] [--plot OUT.png]\n"
+         "        speed against accuracy: this method and its alternatives on the validation\n"
+         "        scenes; a CSV row per run and a PNG chart (gnuplot); --quick: ~2 minutes\n"
          "\n"
          "options:\n"
          "  --set key=value   change a value of the scene file before it is read, e.g.\n"
@@ -93,10 +131,12 @@ CliParse parseCli(const std::vector<std::string>& args) {
     o.command = Command::Run;
   } else if (command == "validate") {
     o.command = Command::Validate;
+  } else if (command == "bench") {
+    return parseBench(args);
   } else if (!command.empty() && command[0] == '-') {
     return fail("unknown option '" + command + "' (try 'suturesim --help')");
   } else {
-    return fail("unknown command '" + command + "' (commands: run, validate; try 'suturesim --help')");
+    return fail("unknown command '" + command + "' (commands: run, validate, bench; try 'suturesim --help')");
   }
 
   const bool run = o.command == Command::Run;

@@ -18,6 +18,7 @@ enum class Command {
   Version,   ///< print the version
   Run,       ///< run a scene headless
   Validate,  ///< check a scene file
+  Bench,     ///< the speed against accuracy sweep
 };
 
 struct CliOptions {
@@ -39,6 +40,11 @@ struct CliOptions {
   std::optional<int> frames;           ///< --frames N: the window closes after N frames
   std::optional<int> measureFpsFrames;  ///< --measure-fps N: render N frames, print FPS
   std::string colorCues;               ///< --cues FILE.yaml: colour cues instead of the defaults
+
+  // Bench.
+  bool quick = false;  ///< --quick: the two-minute subset
+  std::string csv;     ///< --csv OUT.csv
+  std::string plot;    ///< --plot OUT.png
 };
 
 // options is set exactly when error is empty.

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench/bench_command.h"
 #include "app/cli.h"
 #include "app/run_command.h"
 #include "app/validate_command.h"
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
         return app::runCommand(options, std::cout, std::cerr);
       case app::Command::Validate:
         return app::validateCommand(options, std::cout, std::cerr);
+      case app::Command::Bench:
+        return app::benchCommand(options, std::cout, std::cerr);
     }
   } catch (const std::exception& e) {
     std::cerr << "suturesim: internal error: " << e.what() << "\n";

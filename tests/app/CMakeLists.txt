@@ -9,3 +9,10 @@ add_subdirectory(render)
 add_subdirectory(video)
 add_subdirectory(window)
 add_subdirectory(input)
+
+# The speed against accuracy bench (in process, and the executable's bench command).
+suturesim_test(app_bench_test
+  SOURCES bench/bench_test.cpp
+  LIBS suturesim_app)
+target_compile_definitions(app_bench_test PRIVATE SUTURESIM_BINARY="$<TARGET_FILE:suturesim>")
+add_dependencies(app_bench_test suturesim)

@@ -210,7 +210,7 @@ TEST_F(cli_binary, HelpListsOnlyWhatExists) {
   EXPECT_NE(r.out.find("run SCENE"), std::string::npos);
   EXPECT_NE(r.out.find("validate SCENE"), std::string::npos);
   EXPECT_EQ(r.out.find("replay"), std::string::npos);
-  EXPECT_EQ(r.out.find("bench"), std::string::npos);
+  EXPECT_NE(r.out.find("bench [--quick]"), std::string::npos);
   EXPECT_EQ(run("-h").out, r.out);
 }
 
