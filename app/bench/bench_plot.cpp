@@ -1,6 +1,7 @@
 #include "app/bench/bench_plot.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -10,6 +11,10 @@ namespace {
 
 // Zero errors (an exact constraint, no contact) are drawn at this floor of the log axes.
 constexpr double kFloor = 1e-12;
+
+// One distinct colour per method (gnuplot's default cycle repeats after eight).
+const std::array<const char*, 10> kColours = {"#1f77b4", "#2ca02c", "#17becf", "#9467bd", "#ff7f0e",
+                                              "#d62728", "#8c564b", "#e377c2", "#bcbd22", "#7f7f7f"};
 
 struct Panel {
   std::string title, ylabel;
@@ -63,26 +68,38 @@ std::string gnuplotScript(const std::vector<Result>& results, const std::string&
       if (panel.in(r) && r.msPerStep > 0) top = std::max(top, panel.value(r));
     std::string terms;
     for (std::size_t m = 0; m < methods.size(); ++m) {
-      std::vector<std::pair<double, double>> pts;
-      for (const Result& r : results)
-        if (panel.in(r) && !r.failed && r.c.method.name == methods[m] && r.msPerStep > 0 && panel.value(r) >= 0)
-          pts.push_back({r.msPerStep, std::max(panel.value(r), kFloor)});
-      if (pts.empty()) continue;
-      std::sort(pts.begin(), pts.end());
-      const std::string name = "$p" + std::to_string(p) + "m" + std::to_string(m);
-      data += name + " << EOD\n";
-      for (const auto& [x, y] : pts) data += num(x) + " " + num(y) + "\n";
-      data += "EOD\n" + name + "f << EOD\n";
+      // Real material as filled circles, the paper's inflated one as triangles; one front over both.
+      std::vector<std::pair<double, double>> all;
+      const std::string lc = std::string(" lc rgb '") + kColours[m % kColours.size()] + "'";
+      bool titled = false;
+      for (int paper = 0; paper < 2; ++paper) {
+        std::vector<std::pair<double, double>> pts;
+        for (const Result& r : results)
+          if (panel.in(r) && !r.failed && r.c.method.name == methods[m] && r.c.paperMaterial == (paper == 1) &&
+              r.msPerStep > 0 && panel.value(r) >= 0)
+            pts.push_back({r.msPerStep, std::max(panel.value(r), kFloor)});
+        if (pts.empty()) continue;
+        const std::string name = "$p" + std::to_string(p) + "m" + std::to_string(m) + (paper ? "paper" : "real");
+        data += name + " << EOD\n";
+        for (const auto& [x, y] : pts) data += num(x) + " " + num(y) + "\n";
+        data += "EOD\n";
+        terms += (terms.empty() ? "" : ", ") + name + " with points pt " + (paper ? "9" : "7") + " ps 0.9" + lc +
+                 (titled ? std::string(" notitle") : " title " + quoted(methods[m]));
+        titled = true;
+        all.insert(all.end(), pts.begin(), pts.end());
+      }
+      if (all.empty()) continue;
+      std::sort(all.begin(), all.end());
+      const std::string front = "$p" + std::to_string(p) + "m" + std::to_string(m) + "front";
+      data += front + " << EOD\n";
       double best = 1e300;
-      for (const auto& [x, y] : pts)
+      for (const auto& [x, y] : all)
         if (y < best) {
           best = y;
           data += num(x) + " " + num(y) + "\n";
         }
       data += "EOD\n";
-      const std::string lc = " lc " + std::to_string(m + 1);
-      terms += (terms.empty() ? "" : ", ") + name + " with points pt 7 ps 0.8" + lc + " title " + quoted(methods[m]) +
-               ", " + name + "f with lines lw 1.5" + lc + " notitle";
+      terms += ", " + front + " with lines lw 1.5" + lc + " notitle";
     }
     std::vector<std::pair<double, double>> failed;
     for (const Result& r : results)
@@ -102,7 +119,8 @@ std::string gnuplotScript(const std::vector<Result>& results, const std::string&
   }
   std::string script = "set terminal pngcairo size 1800,1200 font ',10'\nset output " + quoted(pngPath) + "\n";
   script += data;
-  script += "set multiplot layout 2,2 title 'suturesim bench: speed against accuracy (one step, median wall time)'\n";
+  script += "set multiplot layout 2,2 title 'suturesim bench: speed against accuracy (median wall time of a step; "
+            "circles real vicryl 3-0, triangles the paper''s inflated set; lines: each method''s Pareto front)'\n";
   script += "set logscale xy\nset format y '%.0e'\nset grid\nset key top right font ',8'\nset xlabel 'ms per step'\n";
   script += plots + "unset multiplot\n";
   return script;

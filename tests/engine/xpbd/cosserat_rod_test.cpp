@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "engine/math/so3.h"
+#include "engine/thread/initial_shape.h"
 #include "engine/xpbd/cosserat_rod.h"
 
 namespace engine::xpbd {
@@ -163,6 +164,64 @@ TEST(CosseratRod, FifteenNewtonStretchDivergesAtOneMillisecond) {
     std::printf("xpbd 15 N stretch, %d iterations x %d substeps: elongation %.3e\n", iterations, substeps, e);
     EXPECT_TRUE(!std::isfinite(e) || e > 1) << iterations << " x " << substeps;
   }
+}
+
+// Contacts: a rod (the paper's set, collision radius 0.2 mm) dropped flat from 1 mm onto a plane
+// comes to rest on it, its centreline no deeper than 2% of the radius below r.
+TEST(CosseratRod, RestsOnAPlane) {
+  ThreadDef d;
+  d.material = paperVicryl30();
+  d.length = 0.05;
+  d.segments = 25;
+  d.start = Vec3(0, 0, 1e-3);
+  RodSettings s;
+  s.iterations = 5;
+  s.substeps = 10;
+  CosseratRod rod(d, s);
+  Shape plane;
+  plane.type = ShapeType::Plane;
+  plane.friction = 0.3;
+  WorldDef w;
+  w.solver.dampingMass = 5;
+  Real deepest = 0;
+  for (int k = 0; k < 300; ++k) deepest = std::max(deepest, rod.step(w, {plane}).maxShapePenetration);
+  const Real r = 0.5 * d.material.collisionDiameter;
+  for (const Vec3& x : rod.positions()) EXPECT_NEAR(x.z(), r, 0.02 * r);
+  EXPECT_LT(deepest, 0.02 * r);
+}
+
+// Self contact: a helix whose turns overlap (pitch 0.3 mm, collision diameter 0.4 mm) is pushed
+// apart by the segment-segment constraints in one step (the straight rest shape then unwinds the
+// helix slowly); without them the turns still interpenetrate after that step.
+Real closestTurnDistance(bool selfContact) {
+  ThreadDef d;
+  d.material = paperVicryl30();
+  d.segments = 60;
+  d.length = 2 * std::hypot(2 * kPi * 3e-3, 0.3e-3);
+  d.centerline = helixCenterline(3e-3 * Vec3::UnitZ().unitOrthogonal(), Vec3::UnitZ(), 3e-3, 0.3e-3, 1.01 * d.length);
+  RodSettings s;
+  s.iterations = 10;
+  s.selfContact = selfContact;
+  CosseratRod rod(d, s);
+  WorldDef w;
+  w.gravity.setZero();
+  w.solver.dampingMass = 50;
+  rod.step(w, {});
+  // Nodes a turn apart (30 segments) and their neighbours.
+  Real closest = 1e9;
+  const auto& x = rod.positions();
+  for (int i = 0; i < rod.nodeCount(); ++i)
+    for (int j = i + 25; j < std::min(i + 36, rod.nodeCount()); ++j) closest = std::min(closest, (x[i] - x[j]).norm());
+  return closest;
+}
+
+TEST(CosseratRod, SelfContactSeparatesOverlappingTurns) {
+  const Real D = paperVicryl30().collisionDiameter;
+  const Real with = closestTurnDistance(true), without = closestTurnDistance(false);
+  std::printf("xpbd self contact: closest turns %.3e m with contacts, %.3e m without (diameter %.1e m)\n", with,
+              without, D);
+  EXPECT_GT(with, 0.98 * D);
+  EXPECT_LT(without, 0.9 * D);
 }
 
 }  // namespace
