@@ -140,7 +140,8 @@ SceneSetup buildScene(const Case& c) {
       s.duration = 0.5;
       break;
     // Half a turn over a 2.5 mm rod (an instrument shaft), one end dragged down 15 mm at 1 m/s
-    // (less than the 2 cm tails): the thread must slide round the rod, not through it.
+    // (less than the 2 cm tails) while 0.2 N holds the other: the thread must slide round the
+    // rod, not through it.
     case SceneKind::FastPull: {
       const Real R = 2.5e-3, rp = R + r, tail = 0.02;
       s.shapes.push_back(cylinder(R, Vec3::UnitY(), 0.1));
@@ -156,6 +157,7 @@ SceneSetup buildScene(const Case& c) {
       const engine::Thread probe(d);
       const Vec3 end = probe.nodes().back().x;
       d.drives.push_back({-1, {{0, end}, {0.015, end - Vec3(0, 0, 0.015)}}});
+      d.loads.push_back({0, Vec3(0, 0, -0.2), Vec3::Zero(), 0, 0});
       s.world.solver.dampingMass = 1.0;
       s.duration = 0.015;
       break;

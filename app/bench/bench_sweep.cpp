@@ -36,7 +36,7 @@ std::vector<Case> sweepCases(bool quick) {
     // The wrap's contact solve costs ~40 ms a step: 50 ms of it show the failures.
     add({SceneKind::CylinderWrap, {false}, {30}, {1}, 0.05}, methods, out);
     add({SceneKind::Knot, {false, true}, {60}, {1}}, methods, out);
-    add({SceneKind::FastPull, {false, true}, {60}, {1, 4}}, methods, out);
+    add({SceneKind::FastPull, {false}, {60}, {1, 4}}, methods, out);
     return out;
   }
   add({SceneKind::Pendulum, {false, true}, {10, 20, 40, 80}, {0.25, 1, 4}}, methods, out);
@@ -44,7 +44,9 @@ std::vector<Case> sweepCases(bool quick) {
   add({SceneKind::Stretch15, {false, true}, {20, 40, 80}, {0.25, 1, 4}}, methods, out);
   add({SceneKind::CylinderWrap, {false, true}, {30}, {0.5, 1, 2}}, methods, out);
   add({SceneKind::Knot, {false, true}, {60, 120}, {0.5, 1}}, methods, out);
-  add({SceneKind::FastPull, {false, true}, {60, 120}, {0.25, 1, 4}}, methods, out);
+  // Real material only: the inflated 1.5 mm thread bent round the 2.5 mm rod springs back with
+  // about E I / R^2 = 110 N and breaks in the first step whatever the method (measured).
+  add({SceneKind::FastPull, {false}, {60, 120}, {0.25, 1, 4}}, methods, out);
   return out;
 }
 

@@ -72,8 +72,9 @@ TEST(bench_alternatives, ChordConstraintCutsIntoTheCylinder) {
 }
 
 // Polyline contacts: the straight chords keep clear of the cylinder while the thread's own
-// curve does not, and the contact forces along the wrong geometry break the thread within two
-// steps (measured); the Bezier method holds (8.9e-5 m, no failure).
+// curve does not, and at h = 1 ms the contact forces along the wrong geometry break the thread
+// within two steps (measured; at 0.5 ms it holds, at 2 ms it diverges); the Bezier method holds
+// (2.9e-5 m in 10 ms, no failure).
 TEST(bench_alternatives, PolylineContactsBreakTheWoundThread) {
   const Result polyline = run(SceneKind::CylinderWrap, "polyline", 30, 1e-3, 0.01);
   EXPECT_TRUE(polyline.failed);
