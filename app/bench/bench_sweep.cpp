@@ -33,8 +33,8 @@ std::vector<Case> sweepCases(bool quick) {
     add({SceneKind::Stretch5, {false}, {40}, {1, 4}}, methods, out);
     add({SceneKind::Stretch15, {false, true}, {40}, {1}}, methods, out);
     add({SceneKind::Stretch15, {false}, {40}, {4}}, methods, out);
-    // The wrap's contact solve costs ~40 ms a step: 50 ms of it show the failures.
-    add({SceneKind::CylinderWrap, {false}, {30}, {1}, 0.05}, methods, out);
+    // The wrap's contact solve costs ~30 ms a step: 20 ms of it show the failures.
+    add({SceneKind::CylinderWrap, {false}, {30}, {1}, 0.02}, methods, out);
     add({SceneKind::Knot, {false, true}, {60}, {1}}, methods, out);
     add({SceneKind::FastPull, {false}, {60}, {1, 4}}, methods, out);
     return out;

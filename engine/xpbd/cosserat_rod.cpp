@@ -103,10 +103,9 @@ CosseratRod::CosseratRod(const ThreadDef& def, const RodSettings& settings)
       if (i > 0) rotationClamps_.push_back({i - 1, q_[i - 1], false, Vec3::Zero()});
     }
   }
-  driven_.assign(n, 0);
+  // A driven node is kinematic: infinite mass, its position set every substep.
   for (Drive& d : drives_) {
     d.node = resolveNode(d.node, n);
-    driven_[d.node] = 1;
     w_[d.node] = 0;
     x_[d.node] = d.position(0);
   }
@@ -297,7 +296,6 @@ void CosseratRod::substep(Real h, const WorldDef& world, const std::vector<Shape
   }
   for (const Drive& d : drives_) x_[d.node] = d.position(tEnd);
   for (int s = 0; s < segs; ++s) {
-    if (wq_[s].isZero()) continue;
     // A node torque acts on the segment after it (the last node's on the last segment).
     const Vec3 tau = torque[s] + (s == segs - 1 ? torque[s + 1] : Vec3::Zero());
     omega_[s] = damp * (omega_[s] + h * (inverseInertiaWorld(s) * tau));

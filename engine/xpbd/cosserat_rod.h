@@ -95,7 +95,7 @@ class CosseratRod {
   std::vector<Quat> q_, qPrevious_;
   std::vector<Vec3> omega_;   ///< segment angular velocities, world frame [rad/s]
   std::vector<Real> w_;       ///< node inverse masses (0: clamped or driven) [1/kg]
-  std::vector<Vec3> wq_;      ///< segment inverse body inertias (0: clamped) [1/(kg m^2)]
+  std::vector<Vec3> wq_;      ///< segment inverse body inertias [1/(kg m^2)]
   std::vector<Real> rest_;    ///< segment rest lengths [m]
   std::vector<SegmentCompliance> compliance_;
   std::vector<Vec3> lambdaSS_, lambdaBT_;
@@ -110,7 +110,6 @@ class CosseratRod {
   std::vector<RotationClamp> rotationClamps_;
   std::vector<PointLoad> loads_;
   std::vector<Drive> drives_;
-  std::vector<char> driven_;
   std::vector<SelfPair> selfPairs_;
   std::vector<ShapeContact> shapeContacts_;
   SegmentBvh bvh_;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -47,8 +48,23 @@ TEST(bench_bezier, PassesTheStabilityScenesAtRealParameters) {
     EXPECT_FALSE(r.failed) << sceneName(s) << ": " << r.reason;
     EXPECT_LT(r.elongation, 1e-4) << sceneName(s);
     EXPECT_GE(r.elongation, 0) << sceneName(s);
+    if (s == SceneKind::Pendulum) {
+      EXPECT_LT(r.trajectoryError, 1e-2);
+    }
   }
-  EXPECT_LT(run(SceneKind::Pendulum, "bezier").trajectoryError, 1e-2);
+}
+
+// And the contact scenes at h = 1 ms (the wrap for 50 ms of its 0.3 s, its contact solve costs
+// ~30 ms a step): no failure, elongation under 1e-4, penetration under the collision radius
+// (measured: wrap 8.9e-5 m, knot 1.17e-4 m, fast pull 8.6e-6 m; radius 1.25e-4 m).
+TEST(bench_bezier, PassesTheContactScenesAtRealParameters) {
+  for (auto [scene, segments, duration] : {std::tuple{SceneKind::CylinderWrap, 30, 0.05},
+                                           std::tuple{SceneKind::Knot, 60, 0.0}, std::tuple{SceneKind::FastPull, 60, 0.0}}) {
+    const Result r = run(scene, "bezier", segments, 1e-3, duration);
+    EXPECT_FALSE(r.failed) << sceneName(scene) << ": " << r.reason;
+    EXPECT_LT(r.elongation, 1e-4) << sceneName(scene);
+    EXPECT_LT(r.penetration, 1.25e-4) << sceneName(scene);
+  }
 }
 
 // No length constraint: the 15 N stretch lengthens by F / (E A) = 4.37e-2 (measured 4.365e-2),
