@@ -68,8 +68,8 @@ TEST(bench_bezier, PassesTheContactScenesAtRealParameters) {
 }
 
 // No length constraint: the 15 N stretch lengthens by F / (E A) = 4.37e-2 (measured 4.365e-2),
-// and a knot's curved start (chords shorter than the arcs) breaks the thread in its first step
-// (measured: rupture at step 1, real and inflated material).
+// and the knot's curved start, whose segments' Bezier lengths are -25% to +1.5% off their rest
+// lengths, rings to 54 N and breaks the thread in its first step (measured, both materials).
 TEST(bench_alternatives, NoLengthConstraintStretchesAndBreaksInTheKnot) {
   EXPECT_GT(run(SceneKind::Stretch15, "no-length").elongation, 4e-2);
   const Result knot = run(SceneKind::Knot, "no-length", 60, 1e-3, 0.01);
