@@ -138,7 +138,7 @@ Real hangingElongation(int iterations, int substeps, Real F, int steps) {
   return rod.totalLength() / d.length - 1;
 }
 
-// Under its own weight the converged strain is at most m g / (E A) = 2.6e-9; Gauss-Seidel
+// Under its own weight the converged strain is at most m g / (E A) = 2.6e-7; Gauss-Seidel
 // sweeps carry the tension up the chain one segment per sweep, so a steady XPBD thread stays
 // stretched by what the sweeps leave (measured after 0.3 s: 5: 0.56, 20: 3.1e-3, 100: 5.8e-4,
 // 500: 8.4e-5).
@@ -152,7 +152,7 @@ TEST(CosseratRod, HangingStretchFallsWithIterationCount) {
     previous = e;
   }
   EXPECT_LT(previous, 2e-4);
-  EXPECT_GT(previous, 1e-5);  // still four orders of magnitude above the physical strain
+  EXPECT_GT(previous, 1e-5);  // still more than 40 times the physical strain
 }
 
 // The 15 N load on the 0.11 mg end node asks the constraints to take back h^2 F / m = 136 m of
