@@ -51,6 +51,13 @@ int benchCommand(const CliOptions& o, std::ostream& out, std::ostream& err) {
       return kExitBadInput;
     }
   }
+  // Before the sweep, not after it.
+  if (!o.plot.empty()) {
+    if (const std::string problem = bench::checkGnuplot(); !problem.empty()) {
+      err << "suturesim: bench: " << problem << "\n";
+      return kExitRunFailed;
+    }
+  }
   std::vector<bench::Case> cases = bench::sweepCases(o.quick);
   const std::vector<bench::Case> scaling = bench::scalingCases(o.quick);
   out << "bench: " << cases.size() << " accuracy runs and " << scaling.size() << " scaling runs"

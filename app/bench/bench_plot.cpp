@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <functional>
 
+#include <sys/wait.h>
+
 namespace app::bench {
 namespace {
 
@@ -126,17 +128,33 @@ std::string gnuplotScript(const std::vector<Result>& results, const std::string&
   return script;
 }
 
-std::string renderPlot(const std::vector<Result>& results, const std::string& pngPath) {
+namespace {
+
+std::string gnuplotProgram() {
   const char* env = std::getenv("SUTURESIM_GNUPLOT");
-  const std::string program = env != nullptr && *env != '\0' ? env : "gnuplot";
+  return env != nullptr && *env != '\0' ? env : "gnuplot";
+}
+
+}  // namespace
+
+std::string checkGnuplot() {
+  const std::string program = gnuplotProgram();
   if (program.find('\'') != std::string::npos) return "the gnuplot path must not contain a quote: " + program;
+  const int status = std::system(("'" + program + "' --version >/dev/null 2>&1").c_str());
+  if (status != 0) return "cannot run " + program + " (install gnuplot-nox, or set SUTURESIM_GNUPLOT)";
+  return {};
+}
+
+std::string renderPlot(const std::vector<Result>& results, const std::string& pngPath) {
+  const std::string program = gnuplotProgram();
+  if (const std::string problem = checkGnuplot(); !problem.empty()) return problem;
   // gnuplot's own messages go to stderr, with ours.
   FILE* pipe = ::popen(("'" + program + "' 1>&2").c_str(), "w");
   if (pipe == nullptr) return "could not start " + program;
   const std::string script = gnuplotScript(results, pngPath);
   std::fwrite(script.data(), 1, script.size(), pipe);
   const int status = ::pclose(pipe);
-  if (status != 0) return program + " failed (exit status " + std::to_string(status) + "); is gnuplot installed?";
+  if (status != 0) return program + " failed on the chart's script (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
   FILE* png = std::fopen(pngPath.c_str(), "rb");
   if (png == nullptr) return program + " wrote no " + pngPath;
   std::fclose(png);

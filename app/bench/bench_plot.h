@@ -12,6 +12,9 @@ namespace app::bench {
 
 std::string gnuplotScript(const std::vector<Result>& results, const std::string& pngPath);
 
+// Empty when gnuplot ($SUTURESIM_GNUPLOT, else gnuplot on the PATH) runs; else what is wrong.
+std::string checkGnuplot();
+
 // Runs gnuplot ($SUTURESIM_GNUPLOT, else gnuplot on the PATH) on the script. Returns an empty
 // string, or what went wrong.
 std::string renderPlot(const std::vector<Result>& results, const std::string& pngPath);

@@ -149,5 +149,16 @@ TEST(bench_cli, BadCommandLinesAreOneLineErrors) {
   }
 }
 
+// Without gnuplot, --plot fails at once (exit 1, one line), before running the sweep.
+TEST(bench_cli, MissingGnuplotFailsBeforeTheSweep) {
+  const testing_process::Result r = testing_process::run(
+      std::string("SUTURESIM_GNUPLOT=/no/such/gnuplot '") + SUTURESIM_BINARY + "' bench --quick --plot x.png",
+      fs::temp_directory_path());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("gnuplot"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 }  // namespace
 }  // namespace app::bench
