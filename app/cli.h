@@ -19,13 +19,17 @@ enum class Command {
   Run,       ///< run a scene headless
   Validate,  ///< check a scene file
   Bench,     ///< the speed against accuracy sweep
+  Replay,    ///< replay a recording headless (and check its state hashes)
 };
 
 struct CliOptions {
   Command command = Command::Help;
-  std::string scene;                   ///< the scene file (run, validate)
+  std::string scene;                   ///< the scene file (run, validate), the recording (replay)
   std::optional<double> duration;      ///< --duration: overrides the scene's [s] (run)
   std::string report;                  ///< --report: JSON report path (run)
+  std::string record;                  ///< --record OUT.rec: session recording (headless run)
+  std::string script;                  ///< --script TRAJ.yaml: scripted instrument targets (headless run)
+  bool verify = false;                 ///< --verify: a replay fails unless every state hash matches
   std::vector<std::string> overrides;  ///< --set key=value, in order
 
   // Window, rendering and video (run).

@@ -7,6 +7,7 @@
 
 #include "app/bench/bench_command.h"
 #include "app/cli.h"
+#include "app/replay_command.h"
 #include "app/run_command.h"
 #include "app/validate_command.h"
 
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
         return app::validateCommand(options, std::cout, std::cerr);
       case app::Command::Bench:
         return app::benchCommand(options, std::cout, std::cerr);
+      case app::Command::Replay:
+        return app::replayCommand(options, std::cout, std::cerr);
     }
   } catch (const std::exception& e) {
     std::cerr << "suturesim: internal error: " << e.what() << "\n";

@@ -5,20 +5,28 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "app/atomic_file.h"
+#include "app/input/target_driver.h"
 #include "app/render/camera.h"
 #include "app/render/color_cues.h"
 #include "app/render/offscreen.h"
 #include "app/run_report.h"
+#include "app/validate_command.h"
 #include "app/video/ffmpeg_encoder.h"
 #include "app/video/frame_clock.h"
 #include "app/window/simulation_loop.h"
 #include "app/window/window_session.h"
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
+#include "exercises/exercise_config.h"
+#include "exercises/recording.h"
+#include "exercises/trajectory.h"
+#include "exercises/world_metrics.h"
 
 namespace app {
 namespace {
@@ -36,6 +44,13 @@ std::string checkOutputPath(const std::string& option, const std::string& path) 
   if (!fs::is_directory(dir, ec))
     return option + " '" + path + "': directory '" + dir.string() + "' does not exist";
   return {};
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 bool hasDisplay() {
@@ -63,11 +78,33 @@ int finishReport(RunReport& report, const CliOptions& options, std::ostream& out
 // Headless run; with --video or --screenshot every frame is rendered offscreen (EGL) at its
 // simulated time: frame k at k / fps, the screenshot at --at (default: the end).
 int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps, const CliOptions& options,
-                const ColorCues& cues, std::ostream& out, std::ostream& err) {
+                const ColorCues& cues, const exercises::Trajectory* script, std::ostream& out, std::ostream& err) {
   engine::World world(scene.world);
   for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
   for (const engine::Shape& s : scene.shapes) world.addShape(s);
   RunReport report(scene, duration);
+
+  // The instruments' targets: at rest on the thread ends with open jaws, or scripted.
+  TargetDriver driver(world);
+  exercises::InstrumentTargets targets = restingTargets(driver, world);
+  // No instrument bodies yet, so no instrument contacts.
+  exercises::WorldMetrics metrics(scene.world.timeStep, cues.tension.warningFraction);
+
+  // --record: written as the run goes (see exercises/recording.h), the targets of every step.
+  std::unique_ptr<exercises::RecordingWriter> recorder;
+  if (!options.record.empty()) {
+    exercises::RecordingHeader header;
+    header.timeStep = scene.world.timeStep;
+    header.exercise = options.scene;
+    header.configText = fileText(options.scene);
+    header.overrides = options.overrides;
+    header.initialStateHash = world.stateHash();
+    recorder = std::make_unique<exercises::RecordingWriter>(options.record, header);
+    if (!recorder->error().empty()) {
+      err << "suturesim: --record: " << recorder->error() << "\n";
+      return kExitRunFailed;
+    }
+  }
 
   const bool video = !options.video.empty(), shot = !options.screenshot.empty();
   std::unique_ptr<OffscreenRenderer> gfx;
@@ -129,10 +166,20 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
 
   for (std::int64_t i = 0; i < steps; ++i) {
     if (gfx && !renderDue()) return kExitRunFailed;
+    if (script) script->sample(world.time(), targets);
     const auto start = std::chrono::steady_clock::now();
-    const engine::StepReport step = world.step();
+    const engine::StepReport step = stepWithTargets(driver, targets, world);
     const auto stop = std::chrono::steady_clock::now();
     report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
+    metrics.addStep(world, targets, {});
+    if (recorder && !recorder->addStep(targets, [&] { return world.stateHash(); })) {
+      err << "suturesim: --record: " << recorder->error() << "\n";
+      return kExitRunFailed;
+    }
+  }
+  if (recorder && !recorder->finish(world.stateHash())) {
+    err << "suturesim: --record: " << recorder->error() << "\n";
+    return kExitRunFailed;
   }
   if (gfx) {
     if (!renderDue()) return kExitRunFailed;
@@ -148,6 +195,7 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
     }
   }
   report.setFinalState(world);
+  report.setMetrics(metrics.metrics());
   if (video) {
     const std::string error = encoder.finish();
     if (!error.empty()) {
@@ -159,6 +207,7 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
   if (video) out << "video: " << options.video << " (" << frames << " frames, " << options.width << "x"
                  << options.height << ", " << options.fps << " fps)\n";
   if (shot) out << "screenshot: " << options.screenshot << " (t = " << shotTime << " s)\n";
+  if (recorder) out << "recording: " << options.record << " (" << recorder->stepCount() << " steps)\n";
   return status;
 }
 
@@ -199,6 +248,12 @@ int runHeadlessBenchmark(const engine::Scene& scene, const CliOptions& options, 
 }  // namespace
 
 int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) {
+  if (const std::string config = resolveConfigPath(options.scene); exercises::isExerciseConfig(config)) {
+    // The exercise's instruments are not in the engine yet; say so instead of a scene error.
+    err << "suturesim: " << config << " is an exercise config; exercises cannot run yet (the instruments "
+        << "are in progress), 'suturesim validate " << options.scene << "' checks it\n";
+    return kExitBadInput;
+  }
   const engine::SceneLoad load = engine::loadScene(options.scene, options.overrides);
   if (!load.scene) {
     for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";
@@ -214,7 +269,8 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
   }
   for (const auto& [option, path] : {std::pair<std::string, std::string>{"--report", options.report},
                                      {"--video", options.video},
-                                     {"--screenshot", options.screenshot}}) {
+                                     {"--screenshot", options.screenshot},
+                                     {"--record", options.record}}) {
     if (path.empty()) continue;
     const std::string problem = checkOutputPath(option, path);
     if (!problem.empty()) {
@@ -232,6 +288,17 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     cues = *c.cues;
   }
 
+  if (!options.script.empty() && !options.headless && hasDisplay()) {
+    err << "suturesim: --script drives headless runs (in the window the devices drive); add --headless\n";
+    return kExitBadInput;
+  }
+  for (const auto& [option, value] : {std::pair<std::string, std::string>{"--record", options.record},
+                                      {"--script", options.script}}) {
+    if (!value.empty() && options.measureFpsFrames) {
+      err << "suturesim: " << option << " and --measure-fps do not go together (the physics runs in real time)\n";
+      return kExitBadInput;
+    }
+  }
   if (!options.headless && hasDisplay()) {
     const WindowResult w = runWindowSession(scene, options, cues, out, err);
     if (w.opened) return w.status;
@@ -246,7 +313,17 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     return kExitBadInput;
   }
   if (options.measureFpsFrames) return runHeadlessBenchmark(scene, options, out, err, cues);
-  return runHeadless(scene, duration, static_cast<std::int64_t>(stepCount), options, cues, out, err);
+  std::optional<exercises::Trajectory> script;
+  if (!options.script.empty()) {
+    exercises::TrajectoryLoad t = exercises::loadTrajectory(options.script);
+    if (!t.trajectory) {
+      for (const engine::ConfigError& e : t.errors) err << e.str() << "\n";
+      return kExitBadInput;
+    }
+    script = std::move(t.trajectory);
+  }
+  return runHeadless(scene, duration, static_cast<std::int64_t>(stepCount), options, cues, script ? &*script : nullptr,
+                     out, err);
 }
 
 }  // namespace app

@@ -15,6 +15,12 @@ add_library(suturesim_engine
   collision/shape.cpp
   collision/triangle_mesh.cpp
   xpbd/cosserat_rod.cpp
+  topology/writhe.cpp
+  topology/knot_diagram.cpp
+  topology/knot_invariants.cpp
+  topology/knot_curves.cpp
+  topology/surgical_knot.cpp
+  topology/thread_curve.cpp
 )
 target_include_directories(suturesim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suturesim_engine PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)

@@ -54,4 +54,19 @@ void TargetDriver::afterStep(const engine::World& world) {
   }
 }
 
+exercises::InstrumentTargets restingTargets(const TargetDriver& driver, const engine::World& world) {
+  return instrumentTargets(driver.initialTargets(world));
+}
+
+engine::StepReport stepWithTargets(TargetDriver& driver, const exercises::InstrumentTargets& targets,
+                                   engine::World& world) {
+  TargetPair pair;
+  pair[static_cast<int>(Hand::Left)] = targets[static_cast<int>(instrumentOf(Hand::Left))];
+  pair[static_cast<int>(Hand::Right)] = targets[static_cast<int>(instrumentOf(Hand::Right))];
+  driver.apply(pair, world);
+  const engine::StepReport report = world.step();
+  driver.afterStep(world);
+  return report;
+}
+
 }  // namespace app

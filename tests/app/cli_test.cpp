@@ -1,4 +1,5 @@
 #include "app/cli.h"
+#include "exercises/recording.h"
 #include "tests/app/process.h"
 
 #include <sys/wait.h>
@@ -61,7 +62,7 @@ TEST(cli_parse, HelpAndVersion) {
 
 TEST(cli_parse, ErrorsAreOneLine) {
   EXPECT_NE(parseError({}).find("missing command"), std::string::npos);
-  EXPECT_NE(parseError({"replay", "x.rec"}).find("unknown command 'replay'"), std::string::npos);
+  EXPECT_NE(parseError({"frobnicate", "x.rec"}).find("unknown command 'frobnicate'"), std::string::npos);
   EXPECT_NE(parseError({"--frobnicate"}).find("unknown option"), std::string::npos);
   EXPECT_NE(parseError({"run"}).find("missing the SCENE"), std::string::npos);
   EXPECT_NE(parseError({"run", "a.yaml", "b.yaml"}).find("unexpected argument 'b.yaml'"), std::string::npos);
@@ -72,8 +73,9 @@ TEST(cli_parse, ErrorsAreOneLine) {
   EXPECT_NE(parseError({"run", "a.yaml", "--set", "a..b=1"}).find("empty key"), std::string::npos);
   EXPECT_NE(parseError({"validate", "a.yaml", "--report", "r.json"}).find("only for 'run'"),
             std::string::npos);
-  EXPECT_NE(parseError({"run", "a.yaml", "--record", "r.rec"}).find("unknown option '--record'"),
-            std::string::npos);
+  EXPECT_NE(parseError({"validate", "a.yaml", "--record", "r.rec"}).find("only for 'run'"), std::string::npos);
+  EXPECT_NE(parseError({"run", "a.yaml", "--record", ""}).find("--record: the path is empty"), std::string::npos);
+  EXPECT_NE(parseError({"run", "a.yaml", "--frobnicate"}).find("unknown option '--frobnicate'"), std::string::npos);
 }
 
 using testing_process::readFile;
@@ -124,6 +126,126 @@ TEST_F(cli_binary, RunWritesTheReport) {
   EXPECT_EQ(files, 1);
 }
 
+// --record writes a recording that reads back whole, and two runs record the same state hashes.
+TEST_F(cli_binary, RunRecordsTheSession) {
+  const fs::path a = dir_ / "a.rec", b = dir_ / "b.rec";
+  const std::string args = "run assets/scenes/torsion.yaml --headless --duration 2.5 --set thread.segments=4 --record '";
+  const Result r = run(args + a.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("recording: " + a.string() + " (250 steps)"), std::string::npos) << r.out;
+  ASSERT_EQ(run(args + b.string() + "'").status, 0);
+  const exercises::RecordingRead ra = exercises::readRecordingFile(a.string());
+  const exercises::RecordingRead rb = exercises::readRecordingFile(b.string());
+  ASSERT_TRUE(ra.error.empty()) << ra.error;
+  ASSERT_TRUE(rb.error.empty()) << rb.error;
+  const exercises::Recording& rec = *ra.recording;
+  EXPECT_TRUE(rec.complete);
+  EXPECT_EQ(rec.header.configText, readFile("assets/scenes/torsion.yaml"));
+  EXPECT_EQ(rec.header.exercise, "assets/scenes/torsion.yaml");
+  EXPECT_EQ(rec.header.overrides, std::vector<std::string>{"thread.segments=4"});
+  EXPECT_DOUBLE_EQ(rec.header.timeStep, 0.01);
+  EXPECT_EQ(rec.steps.size(), 250u);
+  // 100 steps a second: hashes after 100, 200 and the last 50.
+  ASSERT_EQ(rec.hashes.size(), 3u);
+  EXPECT_EQ(rec.hashes[2].steps, 250);
+  EXPECT_NE(rec.hashes[0].hash, rec.hashes[1].hash);
+  EXPECT_EQ(rec.header.initialStateHash, rb.recording->header.initialStateHash);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(rec.hashes[i].hash, rb.recording->hashes[i].hash);
+  const Result bad = run("run assets/scenes/torsion.yaml --record '" + (dir_ / "no" / "x.rec").string() + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--record"), std::string::npos) << bad.err;
+}
+
+// A recording replays with every state hash matching; a wrong hash or a damaged file fails --verify.
+TEST_F(cli_binary, ReplayVerifiesTheRecordedHashes) {
+  const fs::path rec = dir_ / "r.rec";
+  ASSERT_EQ(run("run assets/scenes/torsion.yaml --headless --duration 2.5 --set thread.segments=4 --record '" +
+                rec.string() + "'")
+                .status,
+            0);
+  const Result ok = run("replay '" + rec.string() + "' --verify");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(ok.err.empty()) << ok.err;
+  EXPECT_NE(ok.out.find("replay: 250 steps (t = 2.500 s), 3 of 3 state hashes match"), std::string::npos) << ok.out;
+
+  // The same session with one hash changed.
+  const exercises::Recording good = *exercises::readRecordingFile(rec.string()).recording;
+  const fs::path wrong = dir_ / "wrong.rec";
+  {
+    exercises::RecordingWriter w(wrong.string(), good.header);
+    for (std::size_t i = 0; i < good.steps.size(); ++i)
+      w.addStep(good.steps[i], [&] { return i + 1 == 200 ? good.hashes[1].hash ^ 1 : good.hashes[i / 100].hash; });
+    ASSERT_TRUE(w.finish(good.hashes[2].hash)) << w.error();
+  }
+  const Result diverged = run("replay '" + wrong.string() + "' --verify");
+  EXPECT_EQ(diverged.status, 1);
+  EXPECT_NE(diverged.err.find("replay diverged at step 200 (t = 2.000 s)"), std::string::npos) << diverged.err;
+  EXPECT_EQ(lineCount(diverged.err), 1) << diverged.err;
+  EXPECT_EQ(run("replay '" + wrong.string() + "'").status, 0);  // without --verify it only reports
+
+  // Cut inside the last chunk: the first two seconds replay and match, --verify fails.
+  std::string bytes = readFile(rec);
+  bytes.resize(bytes.size() - 100);
+  const fs::path cut = dir_ / "cut.rec";
+  std::ofstream(cut, std::ios::binary) << bytes;
+  const Result partial = run("replay '" + cut.string() + "' --verify");
+  EXPECT_EQ(partial.status, 1);
+  EXPECT_NE(partial.out.find("200 steps (t = 2.000 s), 2 of 2 state hashes match"), std::string::npos) << partial.out;
+  EXPECT_NE(partial.err.find("valid up to step 200 (t = 2.000 s)"), std::string::npos) << partial.err;
+
+  const Result notRec = run("replay assets/scenes/torsion.yaml");
+  EXPECT_EQ(notRec.status, 2);
+  EXPECT_NE(notRec.err.find("not a SutureSim recording"), std::string::npos) << notRec.err;
+  EXPECT_NE(parseError({"replay"}).find("missing the REC argument"), std::string::npos);
+  EXPECT_NE(parseError({"replay", "a.rec", "--set", "x=1"}).find("not for 'replay'"), std::string::npos);
+  EXPECT_NE(parseError({"run", "a.yaml", "--verify"}).find("only for 'replay'"), std::string::npos);
+}
+
+// A scripted run moves the thread end that the right driver grasps; its recording replays with
+// the same hashes because the replay applies the recorded targets.
+TEST_F(cli_binary, ScriptedRunRecordsAndReplaysItsTargets) {
+  const std::string script = "assets/trajectories/pendulum-lift.yaml";
+  const fs::path scripted = dir_ / "s.rec", still = dir_ / "still.rec";
+  const std::string args = "run assets/scenes/pendulum.yaml --headless --duration 1.2 --set thread.segments=10 ";
+  const Result r = run(args + "--script " + script + " --record '" + scripted.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(run(args + "--record '" + still.string() + "'").status, 0);
+  const exercises::Recording a = *exercises::readRecordingFile(scripted.string()).recording;
+  const exercises::Recording b = *exercises::readRecordingFile(still.string()).recording;
+  ASSERT_EQ(a.steps.size(), 1200u);
+  // On the way up with the jaw closed; the end's target at the key of t = 1 s.
+  const exercises::InstrumentTarget& mid = a.steps[500][static_cast<int>(exercises::Instrument::RightDriver)];
+  EXPECT_GT(mid.position.z(), 0.001);
+  EXPECT_LT(mid.position.z(), 0.019);
+  EXPECT_LT((a.steps[1000][static_cast<int>(exercises::Instrument::RightDriver)].position - engine::Vec3(0.08, 0, 0.02))
+                .norm(),
+            1e-9);
+  EXPECT_NE(r.out.find("breaks 0"), std::string::npos) << r.out;
+  EXPECT_TRUE(mid.grasping());
+  EXPECT_NE(a.hashes[0].hash, b.hashes[0].hash);  // the end moved
+  const Result replay = run("replay '" + scripted.string() + "' --verify");
+  EXPECT_EQ(replay.status, 0) << replay.err;
+  EXPECT_NE(replay.out.find("2 of 2 state hashes match"), std::string::npos) << replay.out;
+  // The run and its replay report the same metrics; the right driver's path is the script's.
+  const fs::path runJson = dir_ / "run.json", replayJson = dir_ / "replay.json";
+  ASSERT_EQ(run(args + "--script " + script + " --report '" + runJson.string() + "'").status, 0);
+  ASSERT_EQ(run("replay '" + scripted.string() + "' --report '" + replayJson.string() + "'").status, 0);
+  const auto metricsOf = [](const std::string& json) {
+    const std::size_t at = json.find("\"metrics\"");
+    return at == std::string::npos ? std::string() : json.substr(at, json.find("\"failure\"") - at);
+  };
+  const std::string m = metricsOf(readFile(runJson));
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m, metricsOf(readFile(replayJson)));
+  EXPECT_NE(m.find("\"tension\": {\"max\": "), std::string::npos) << m;
+  EXPECT_NE(m.find("\"left_driver\": 0, \"right_driver\": 0.04"), std::string::npos) << m;
+
+  std::ofstream(dir_ / "bad.yaml") << "keyframes:\n  - {time: 0, instrument: forceps}\n";
+  const Result bad = run(args + "--script '" + (dir_ / "bad.yaml").string() + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("bad.yaml:2:27: unknown keyframes[0].instrument 'forceps'"), std::string::npos) << bad.err;
+}
+
 TEST_F(cli_binary, RunAcceptsOverrides) {
   const fs::path report = dir_ / "r.json";
   const Result r = run("run assets/scenes/torsion.yaml --duration 0.02 --set thread.segments=4 --report '" +
@@ -146,6 +268,39 @@ TEST_F(cli_binary, ValidateGoodScene) {
   EXPECT_EQ(r.out, "assets/scenes/torsion.yaml: ok (10 segments, duration 1 s)\n");
   const Result s = run("validate assets/scenes/torsion.yaml --set thread.segments=12 --set duration=0.25");
   EXPECT_EQ(s.out, "assets/scenes/torsion.yaml: ok (12 segments, duration 0.25 s)\n");
+}
+
+// An exercise config is validated as one, by path or by its shipped name.
+TEST_F(cli_binary, ValidateExerciseConfig) {
+  const Result byName = run("validate frs-dome-knot");
+  EXPECT_EQ(byName.status, 0) << byName.err;
+  EXPECT_EQ(byName.out.rfind("assets/exercises/frs-dome-knot.yaml: ok (frs-dome-knot: vicryl-3-0 thread 0.15 m in 60 "
+                             "segments, SH-1 needle, eyelets top-left and top-right, time limit 600 s",
+                             0),
+            0u)
+      << byName.out;
+  const Result set = run("validate assets/exercises/frs-dome-knot.yaml --set eyelets=[front-left,front-right]");
+  EXPECT_EQ(set.status, 0) << set.err;
+  EXPECT_NE(set.out.find("eyelets front-left and front-right"), std::string::npos) << set.out;
+  const std::string bad = "tests/exercises/frs_dome_knot/bad/unknown_eyelet.yaml";
+  const Result r = run("validate " + bad);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind(bad + ":4:21: unknown eyelet 'middle'", 0), 0u) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  // Scenes are still scenes; trajectories are checked as trajectories.
+  EXPECT_EQ(run("validate assets/scenes/torsion.yaml").status, 0);
+  const Result traj = run("validate assets/trajectories/pendulum-lift.yaml");
+  EXPECT_EQ(traj.status, 0) << traj.err;
+  EXPECT_EQ(traj.out, "assets/trajectories/pendulum-lift.yaml: ok (trajectory: right_driver 4 keyframes, ends at 1.5 s)\n");
+  std::ofstream(dir_ / "bad-traj.yaml") << "keyframes:\n  - {time: x}\n";
+  const Result badTraj = run("validate '" + (dir_ / "bad-traj.yaml").string() + "'");
+  EXPECT_EQ(badTraj.status, 2);
+  EXPECT_NE(badTraj.err.find("bad-traj.yaml:2:12: keyframes[0].time must be a number"), std::string::npos) << badTraj.err;
+  const Result runIt = run("run frs-dome-knot --headless");
+  EXPECT_EQ(runIt.status, 2);
+  EXPECT_NE(runIt.err.find("is an exercise config; exercises cannot run yet"), std::string::npos) << runIt.err;
+  EXPECT_EQ(lineCount(runIt.err), 1) << runIt.err;
 }
 
 // The first error line of `validate` and `run` on each malformed scene.
@@ -209,7 +364,7 @@ TEST_F(cli_binary, HelpListsOnlyWhatExists) {
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("run SCENE"), std::string::npos);
   EXPECT_NE(r.out.find("validate SCENE"), std::string::npos);
-  EXPECT_EQ(r.out.find("replay"), std::string::npos);
+  EXPECT_NE(r.out.find("replay REC"), std::string::npos);
   EXPECT_NE(r.out.find("bench [--quick]"), std::string::npos);
   EXPECT_EQ(run("-h").out, r.out);
 }
