@@ -202,16 +202,19 @@ class EngineSimulation : public Simulation {
   engine::StepReport step() override { return world_.step(); }
   Real time() const override { return world_.time(); }
   Vec3 tip() const override { return world_.threads().front().nodes().back().x; }
+  // Lengths of the Bezier curves, the thread's geometry whatever length its constraint keeps
+  // (a chord-constrained thread's own segmentLength is the chord).
   Real length() const override {
     Real L = 0;
     for (const engine::Thread& t : world_.threads())
-      for (int i = 0; i < t.segmentCount(); ++i) L += t.segmentLength(i);
+      for (int i = 0; i < t.segmentCount(); ++i) L += engine::contactCurve(t, i, false).length();
     return L;
   }
   Real maxElongation() const override {
     Real e = 0;
     for (const engine::Thread& t : world_.threads())
-      for (int i = 0; i < t.segmentCount(); ++i) e = std::max(e, std::abs(t.segmentLength(i) / t.restLength(i) - 1));
+      for (int i = 0; i < t.segmentCount(); ++i)
+        e = std::max(e, std::abs(engine::contactCurve(t, i, false).length() / t.restLength(i) - 1));
     return e;
   }
   bool broke() const override { return world_.threads().size() > 1; }

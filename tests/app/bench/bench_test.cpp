@@ -69,34 +69,38 @@ TEST(bench_bezier, PassesTheContactScenesAtRealParameters) {
 
 // No length constraint: the 15 N stretch lengthens by F / (E A) = 4.37e-2 (measured 4.365e-2),
 // and the knot's curved start, whose segments' Bezier lengths are -25% to +1.5% off their rest
-// lengths, rings to 54 N and breaks the thread in its first step (measured, both materials).
+// lengths, rings (8.7 N in the first step, 1 N on the tails) until it breaks the real thread
+// (measured: rupture at step 42 of h = 1 ms, 10.7% elongation just before; the inflated
+// thread breaks in its first step).
 TEST(bench_alternatives, NoLengthConstraintStretchesAndBreaksInTheKnot) {
   EXPECT_GT(run(SceneKind::Stretch15, "no-length").elongation, 4e-2);
-  const Result knot = run(SceneKind::Knot, "no-length", 60, 1e-3, 0.01);
+  const Result knot = run(SceneKind::Knot, "no-length", 60, 1e-3, 0.06);
   EXPECT_TRUE(knot.failed);
   EXPECT_EQ(knot.reason, "rupture");
+  EXPECT_GT(knot.elongation, 4e-2);
 }
 
-// Chord-length constraint: straight segments keep their length, but on the cylinder the Bezier
-// curve between the nodes is not the constrained length and cuts into the cylinder (measured
-// 4.1e-4 m within 20 ms; the Bezier method 8.9e-5 m in 50 ms; collision radius 1.25e-4 m).
-TEST(bench_alternatives, ChordConstraintCutsIntoTheCylinder) {
+// Chord-length constraint: it keeps the chords, not the curve the thread is drawn and collides
+// with. Wound on the 5 mm cylinder the Bezier segments are longer than their chords by about
+// l^2 / (24 R^2) = 7.4e-3 (l = 2.15 mm, R = 5.1 mm): measured 7.6e-3, the Bezier method 6e-9.
+// It does not penetrate (7e-6 m, like the Bezier method's 5e-6 m).
+TEST(bench_alternatives, ChordConstraintLetsTheCurveStretchOnTheCylinder) {
   const Result chord = run(SceneKind::CylinderWrap, "chord", 30, 1e-3, 0.02);
-  EXPECT_TRUE(chord.failed);
-  EXPECT_EQ(chord.reason, "penetrated");
-  EXPECT_GT(chord.penetration, 1.25e-4);
+  EXPECT_FALSE(chord.failed) << chord.reason;
+  EXPECT_GT(chord.elongation, 5e-3);
+  EXPECT_LT(run(SceneKind::CylinderWrap, "bezier", 30, 1e-3, 0.02).elongation, 1e-6);
 }
 
-// Polyline contacts: the straight chords keep clear of the cylinder while the thread's own
-// curve does not, and at h = 1 ms the contact forces along the wrong geometry break the thread
-// within two steps (measured; at 0.5 ms it holds, at 2 ms it diverges); the Bezier method holds
-// (2.9e-5 m in 10 ms, no failure).
-TEST(bench_alternatives, PolylineContactsBreakTheWoundThread) {
-  const Result polyline = run(SceneKind::CylinderWrap, "polyline", 30, 1e-3, 0.01);
-  EXPECT_TRUE(polyline.failed);
-  const Result bezier = run(SceneKind::CylinderWrap, "bezier", 30, 1e-3, 0.01);
-  EXPECT_FALSE(bezier.failed) << bezier.reason;
-  EXPECT_LT(bezier.penetration, 1.25e-4);
+// Polyline contacts: no failure found. Before the engine's speculative contact margins and
+// deeper step subdivision (main, "Contacts: speculative margins from the step's free motion")
+// they broke the wound thread within two steps at h = 1 ms; now the wrap, knot and fast pull all
+// hold, and on convex obstacles the Bezier curve bulges outside the chords, so it never
+// penetrates (measured 0). This pins that it holds.
+TEST(bench_alternatives, PolylineContactsHoldTheWoundThread) {
+  const Result polyline = run(SceneKind::CylinderWrap, "polyline", 30, 1e-3, 0.02);
+  EXPECT_FALSE(polyline.failed) << polyline.reason;
+  EXPECT_LT(polyline.penetration, 1.25e-4);
+  EXPECT_LT(polyline.elongation, 1e-6);
 }
 
 // XPBD at real parameters: at one substep even 100 sweeps let the pendulum stretch past 100%
