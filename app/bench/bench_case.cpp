@@ -307,6 +307,7 @@ Real selfPenetration(const std::vector<Vec3>& pts, Real r, Real segmentLength) {
 
 // A step whose elongation or speed shows the model has blown up even though it stayed finite.
 constexpr Real kExplodedElongation = 1.0;
+constexpr double kSlowStepSeconds = 0.5;
 
 }  // namespace
 
@@ -348,6 +349,7 @@ Result runCase(const Case& c, const std::vector<Vec3>* reference) {
   std::vector<double> ms;
   ms.reserve(total);
   Real maxElongation = 0, penetration = 0, trajectory = 0;
+  double spent = 0;  // wall time of the steps so far [s]
   std::size_t nextSample = 0;
   const auto& times = pendulumSampleTimes();
   for (int k = 0; k < total; ++k) {
@@ -355,6 +357,7 @@ Result runCase(const Case& c, const std::vector<Vec3>* reference) {
     const engine::StepReport rep = sim->step();
     const auto t1 = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    spent += ms.back() * 1e-3;
     res.steps = k + 1;
     if (rep.nanCount > 0 || rep.solverFailed || rep.diverged) {
       res.failed = true;
@@ -376,6 +379,13 @@ Result runCase(const Case& c, const std::vector<Vec3>* reference) {
         sim->time() >= times[nextSample] - 0.5 * c.timeStep) {
       trajectory = std::max(trajectory, (sim->tip() - (*reference)[nextSample]).norm());
       ++nextSample;
+    }
+    // Far slower than real time (0.5 s a step on average, 500 times at h = 1 ms) or over the
+    // run's budget: the sweep cannot wait for it.
+    if (k + 1 < total && ((k >= 1 && spent / (k + 1) > kSlowStepSeconds) || spent > c.budgetSeconds)) {
+      res.failed = true;
+      res.reason = "timeout";
+      break;
     }
     // Penetration every step for shapes; self contact (quadratic) every few steps and at the end.
     if (contacts) {

@@ -41,6 +41,7 @@ struct Case {
   int segments = 40;
   engine::Real timeStep = 1e-3;  ///< [s]
   engine::Real duration = 0;     ///< [s]; 0: the scene's own
+  double budgetSeconds = 120;    ///< wall time after which the run stops, failed as "timeout"
 };
 
 struct Result {
@@ -52,7 +53,8 @@ struct Result {
   engine::Real penetration = -1;  ///< contact scenes: deepest overlap, centreline sampled [m]
   bool failed = false;
   std::string reason;  ///< nan, diverged, solver, exploded (elongation > 1), penetrated (centreline
-                       ///< inside an obstacle or the other strand), rupture, setup: ...
+                       ///< inside an obstacle or the other strand), rupture, timeout (over
+                       ///< 0.5 s a step, or the budget), setup: ...
 };
 
 // The material presets as in assets/materials.yaml.
