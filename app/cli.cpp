@@ -94,7 +94,7 @@ std::string usageText() {
          "        unless every recorded state hash matches and the recording is intact\n"
          "  bench [--quick] [--csv OUT.csv] [--plot OUT.png]\n"
          "        speed against accuracy: this method and its alternatives on the validation\n"
-         "        scenes; a CSV row per run and a PNG chart (gnuplot); --quick: about 10 s\n"
+         "        scenes; a CSV row per run and a PNG chart (gnuplot); --quick: about 15 s\n"
          "\n"
          "options:\n"
          "  --set key=value   change a value of the scene file before it is read, e.g.\n"
