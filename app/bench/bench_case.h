@@ -53,7 +53,8 @@ struct Result {
   engine::Real penetration = -1;  ///< contact scenes: deepest overlap, centreline sampled [m]
   bool failed = false;
   std::string reason;  ///< nan, diverged, solver, exploded (elongation > 1), penetrated (centreline
-                       ///< inside an obstacle or the other strand), rupture, timeout (over
+                       ///< inside an obstacle or the other strand), topology (the knot is no
+                       ///< longer the same knot at the end), rupture, timeout (over
                        ///< 0.5 s a step, or the budget), setup: ...
 };
 

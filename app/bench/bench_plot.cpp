@@ -113,7 +113,7 @@ std::string gnuplotScript(const std::vector<Result>& results, const std::string&
       for (const auto& [x, y] : failed) data += num(x) + " " + num(y) + "\n";
       data += "EOD\n";
       terms += (terms.empty() ? "" : ", ") + name +
-               " with points pt 2 ps 1.6 lw 2 lc rgb 'black' title 'failed (NaN, diverged, exploded, penetrated, rupture, timeout)'";
+               " with points pt 2 ps 1.6 lw 2 lc rgb 'black' title 'failed (NaN, diverged, exploded, penetrated, topology, rupture, timeout)'";
     }
     plots += "set title " + quoted(panel.title) + "\nset ylabel " + quoted(panel.ylabel + " (0 drawn at 1e-12)") + "\n";
     plots += terms.empty() ? "set label 1 'no runs' at graph 0.45, 0.5\nplot [1e-3:1e2] [1e-12:1] 1/0 notitle\nunset label 1\n"
