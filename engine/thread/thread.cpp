@@ -133,6 +133,7 @@ Thread::Thread(const ThreadDef& d) : material_(d.material), lengthConstraint_(d.
   segments_.assign(d.segments, seg);
   if (d.shapeRelaxTime > 0) {
     shapeRelaxTime_ = d.shapeRelaxTime;
+    straightRest_ = seg.beam.restLocal;
     for (int i = 0; i < d.segments; ++i) {
       const NodeFrame a = nodes_[i].frame(), b = nodes_[i + 1].frame();
       initialRest_.push_back(localCoordinates(corotationalFrame(segmentCurve(a, b, l), a, b), a, b));
@@ -176,13 +177,17 @@ Real Thread::elasticEnergy() const {
 void Thread::relaxRestShape(Real t) {
   if (initialRest_.empty()) return;
   const Real straight = std::min<Real>(1, t / shapeRelaxTime_);
-  // The straight rest data, the same for every element (see the constructor).
-  const NodeFrame rest0{Vec3::Zero(), Mat3::Identity()};
-  const NodeFrame rest1{Vec3(restLength(0), 0, 0), Mat3::Identity()};
-  const Vec12 straightRest = localCoordinates(corotationalFrame(segmentCurve(rest0, rest1, restLength(0)), rest0, rest1), rest0, rest1);
   for (int i = 0; i < segmentCount(); ++i)
-    segments_[i].beam.restLocal = (1 - straight) * initialRest_[i] + straight * straightRest;
+    segments_[i].beam.restLocal = (1 - straight) * initialRest_[i] + straight * straightRest_;
   if (straight >= 1) initialRest_.clear();
+}
+
+void Thread::shareRestShape(Thread& tail, int tailFrom, int keep) {
+  if (initialRest_.empty()) return;
+  tail.initialRest_.assign(initialRest_.begin() + tailFrom, initialRest_.end());
+  tail.straightRest_ = straightRest_;
+  tail.shapeRelaxTime_ = shapeRelaxTime_;
+  initialRest_.resize(keep);
 }
 
 Thread Thread::splitAt(int segment) {
@@ -192,11 +197,7 @@ Thread Thread::splitAt(int segment) {
   const int first = segment + 1;
   tail.nodes_.assign(nodes_.begin() + first, nodes_.end());
   tail.segments_.assign(segments_.begin() + first, segments_.end());
-  if (!initialRest_.empty()) {
-    tail.initialRest_.assign(initialRest_.begin() + first, initialRest_.end());
-    tail.shapeRelaxTime_ = shapeRelaxTime_;
-    initialRest_.resize(segment);
-  }
+  shareRestShape(tail, first, segment);
   nodes_.erase(nodes_.begin() + first, nodes_.end());
   segments_.erase(segments_.begin() + segment, segments_.end());
 
@@ -225,11 +226,7 @@ Thread Thread::splitAtNode(int node) {
   tail.lengthConstraint_ = lengthConstraint_;
   tail.nodes_.assign(nodes_.begin() + node, nodes_.end());
   tail.segments_.assign(segments_.begin() + node, segments_.end());
-  if (!initialRest_.empty()) {
-    tail.initialRest_.assign(initialRest_.begin() + node, initialRest_.end());
-    tail.shapeRelaxTime_ = shapeRelaxTime_;
-    initialRest_.resize(node);
-  }
+  shareRestShape(tail, node, node);
   nodes_.erase(nodes_.begin() + node + 1, nodes_.end());
   segments_.erase(segments_.begin() + node, segments_.end());
 

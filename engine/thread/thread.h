@@ -140,6 +140,8 @@ class Thread {
 
  private:
   Thread() = default;
+  // A split's relaxing rest shape: the tail takes segments [tailFrom, end), this keeps [0, keep).
+  void shareRestShape(Thread& tail, int tailFrom, int keep);
 
   Material material_;
   LengthConstraintKind lengthConstraint_ = LengthConstraintKind::Bezier;
@@ -150,6 +152,7 @@ class Thread {
   std::vector<Spin> spins_;
   // Rest coordinates of each element in the initial shape, while it relaxes (else empty).
   std::vector<Vec12> initialRest_;
+  Vec12 straightRest_ = Vec12::Zero();  // the straight rest data, the same for every element
   Real shapeRelaxTime_ = 0;
 };
 
