@@ -11,6 +11,7 @@
 #include "engine/math/so3.h"
 #include "engine/solver/world.h"
 #include "engine/thread/initial_shape.h"
+#include "engine/topology/knot_invariants.h"
 #include "engine/xpbd/cosserat_rod.h"
 
 namespace app::bench {
@@ -346,6 +347,10 @@ Result runCase(const Case& c, const std::vector<Vec3>* reference) {
   const Real segment = setup.thread.length / setup.thread.segments;
   const bool contacts = sceneHasContacts(c.scene);
   const int total = static_cast<int>(std::lround(setup.duration / c.timeStep));
+  // A knot must still be the same knot at the end (the crossing structure of its closure).
+  const bool knot = c.scene == SceneKind::Knot;
+  const engine::KnotInvariants knotBefore =
+      knot ? engine::openCurveInvariants(sim->samples(kSamplesPerSegment)) : engine::KnotInvariants{};
   std::vector<double> ms;
   ms.reserve(total);
   Real maxElongation = 0, penetration = 0, trajectory = 0;
@@ -400,6 +405,10 @@ Result runCase(const Case& c, const std::vector<Vec3>* reference) {
         res.reason = "penetrated";
       }
     }
+  }
+  if (knot && !res.failed && !engine::openCurveInvariants(sim->samples(kSamplesPerSegment)).sameKnot(knotBefore)) {
+    res.failed = true;
+    res.reason = "topology";
   }
   std::sort(ms.begin(), ms.end());
   if (!ms.empty()) res.msPerStep = ms[ms.size() / 2];
