@@ -182,29 +182,23 @@ void Thread::relaxRestShape(Real t) {
   if (straight >= 1) initialRest_.clear();
 }
 
-void Thread::shareRestShape(Thread& tail, int tailFrom, int keep) {
-  if (initialRest_.empty()) return;
-  tail.initialRest_.assign(initialRest_.begin() + tailFrom, initialRest_.end());
-  tail.straightRest_ = straightRest_;
-  tail.shapeRelaxTime_ = shapeRelaxTime_;
-  initialRest_.resize(keep);
-}
-
-Thread Thread::splitAt(int segment) {
+Thread Thread::detachTail(int first, int keepSegments, int moveFrom) {
   Thread tail;
   tail.material_ = material_;
   tail.lengthConstraint_ = lengthConstraint_;
-  const int first = segment + 1;
   tail.nodes_.assign(nodes_.begin() + first, nodes_.end());
   tail.segments_.assign(segments_.begin() + first, segments_.end());
-  shareRestShape(tail, first, segment);
-  nodes_.erase(nodes_.begin() + first, nodes_.end());
-  segments_.erase(segments_.begin() + segment, segments_.end());
-
-  // Node masses stay as they were: the cut segment's material goes with its two end nodes.
-  auto moveTo = [first](auto& from, auto& to) {
+  if (!initialRest_.empty()) {
+    tail.initialRest_.assign(initialRest_.begin() + first, initialRest_.end());
+    tail.straightRest_ = straightRest_;
+    tail.shapeRelaxTime_ = shapeRelaxTime_;
+    initialRest_.resize(keepSegments);
+  }
+  nodes_.erase(nodes_.begin() + keepSegments + 1, nodes_.end());
+  segments_.erase(segments_.begin() + keepSegments, segments_.end());
+  auto moveTo = [first, moveFrom](auto& from, auto& to) {
     for (auto it = from.begin(); it != from.end();) {
-      if (it->node >= first) {
+      if (it->node >= moveFrom) {
         auto moved = *it;
         moved.node -= first;
         to.push_back(moved);
@@ -220,16 +214,14 @@ Thread Thread::splitAt(int segment) {
   return tail;
 }
 
-Thread Thread::splitAtNode(int node) {
-  Thread tail;
-  tail.material_ = material_;
-  tail.lengthConstraint_ = lengthConstraint_;
-  tail.nodes_.assign(nodes_.begin() + node, nodes_.end());
-  tail.segments_.assign(segments_.begin() + node, segments_.end());
-  shareRestShape(tail, node, node);
-  nodes_.erase(nodes_.begin() + node + 1, nodes_.end());
-  segments_.erase(segments_.begin() + node, segments_.end());
+Thread Thread::splitAt(int segment) {
+  // Node masses stay as they were: the cut segment's material goes with its two end nodes.
+  return detachTail(segment + 1, segment, segment + 1);
+}
 
+Thread Thread::splitAtNode(int node) {
+  // The node is copied; loads, drives and spins on it stay with this piece.
+  Thread tail = detachTail(node, node, node + 1);
   const Real before = segments_.back().beam.restLength, after = tail.segments_.front().beam.restLength;
   const Real keep = before / (before + after);
   ThreadNode& mine = nodes_.back();
@@ -238,22 +230,6 @@ Thread Thread::splitAtNode(int node) {
   mine.inertia *= keep;
   theirs.mass *= 1 - keep;
   theirs.inertia *= 1 - keep;
-
-  auto moveTo = [node](auto& from, auto& to) {
-    for (auto it = from.begin(); it != from.end();) {
-      if (it->node > node) {
-        auto moved = *it;
-        moved.node -= node;
-        to.push_back(moved);
-        it = from.erase(it);
-      } else {
-        ++it;
-      }
-    }
-  };
-  moveTo(loads_, tail.loads_);
-  moveTo(drives_, tail.drives_);
-  moveTo(spins_, tail.spins_);
   return tail;
 }
 

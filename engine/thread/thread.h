@@ -140,8 +140,10 @@ class Thread {
 
  private:
   Thread() = default;
-  // A split's relaxing rest shape: the tail takes segments [tailFrom, end), this keeps [0, keep).
-  void shareRestShape(Thread& tail, int tailFrom, int keep);
+  // Both splits: the returned tail holds nodes and segments from `first` on (with the relaxing
+  // rest shape), this keeps segments [0, keepSegments) and their nodes; loads, drives and spins
+  // on nodes from `moveFrom` on go with the tail.
+  Thread detachTail(int first, int keepSegments, int moveFrom);
 
   Material material_;
   LengthConstraintKind lengthConstraint_ = LengthConstraintKind::Bezier;
