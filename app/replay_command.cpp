@@ -3,13 +3,11 @@
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
-#include "app/atomic_file.h"
 #include "app/input/target_driver.h"
 #include "app/render/color_cues.h"
 #include "app/run_report.h"
+#include "app/text_file.h"
 #include "app/validate_command.h"
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
@@ -19,15 +17,6 @@
 
 namespace app {
 namespace {
-
-bool readText(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  out = s.str();
-  return true;
-}
 
 std::string hex(std::uint64_t v) {
   char buf[24];
@@ -59,7 +48,7 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
   // Scene paths (meshes, material presets) resolve against the scene file, so the replay loads
   // the file itself and insists that it is the recorded one.
   std::string text;
-  if (!readText(h.exercise, text)) {
+  if (!readTextFile(h.exercise, text)) {
     err << "suturesim: " << options.scene << ": the recorded scene file '" << h.exercise << "' cannot be read\n";
     return kExitBadInput;
   }
@@ -125,18 +114,7 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
                 rec.steps.size(), rec.duration(), matched, rec.hashes.size(),
                 divergedAt == 0 ? " (the initial state differs)" : "");
   out << line;
-  if (!options.report.empty()) {
-    const std::string problem = writeFileAtomically(options.report, report.json());
-    if (!problem.empty()) {
-      err << "suturesim: cannot write the report: " << problem << "\n";
-      return kExitRunFailed;
-    }
-    out << "report: " << options.report << "\n";
-  }
-  if (report.failed()) {
-    err << "suturesim: " << report.failureReason() << "\n";
-    return kExitRunFailed;
-  }
+  if (const int status = writeRunReport(report, options.report, out, err); status != kExitOk) return status;
   if (options.verify && divergedAt >= 0) {
     std::snprintf(line, sizeof line, "replay diverged at step %lld (t = %.3f s): state hash %s, recorded %s",
                   static_cast<long long>(divergedAt), static_cast<double>(divergedAt) * h.timeStep, hex(found).c_str(),

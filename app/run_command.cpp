@@ -5,17 +5,15 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <thread>
 
-#include "app/atomic_file.h"
 #include "app/input/target_driver.h"
 #include "app/render/camera.h"
 #include "app/render/color_cues.h"
 #include "app/render/offscreen.h"
 #include "app/run_report.h"
+#include "app/text_file.h"
 #include "app/validate_command.h"
 #include "app/video/ffmpeg_encoder.h"
 #include "app/video/frame_clock.h"
@@ -46,33 +44,9 @@ std::string checkOutputPath(const std::string& option, const std::string& path) 
   return {};
 }
 
-std::string fileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool hasDisplay() {
   const char* d = std::getenv("DISPLAY");
   return d != nullptr && *d != '\0';
-}
-
-int finishReport(RunReport& report, const CliOptions& options, std::ostream& out, std::ostream& err) {
-  out << report.summary();
-  if (!options.report.empty()) {
-    const std::string problem = writeFileAtomically(options.report, report.json());
-    if (!problem.empty()) {
-      err << "suturesim: cannot write the report: " << problem << "\n";
-      return kExitRunFailed;
-    }
-    out << "report: " << options.report << "\n";
-  }
-  if (report.failed()) {
-    err << "suturesim: " << report.failureReason() << "\n";
-    return kExitRunFailed;
-  }
-  return kExitOk;
 }
 
 // Headless run; with --video or --screenshot every frame is rendered offscreen (EGL) at its
@@ -96,7 +70,7 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
     exercises::RecordingHeader header;
     header.timeStep = scene.world.timeStep;
     header.exercise = options.scene;
-    header.configText = fileText(options.scene);
+    readTextFile(options.scene, header.configText);  // loaded just above, so it is there
     header.overrides = options.overrides;
     header.initialStateHash = world.stateHash();
     recorder = std::make_unique<exercises::RecordingWriter>(options.record, header);
@@ -203,7 +177,8 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
       return kExitRunFailed;
     }
   }
-  const int status = finishReport(report, options, out, err);
+  out << report.summary();
+  const int status = writeRunReport(report, options.report, out, err);
   if (video) out << "video: " << options.video << " (" << frames << " frames, " << options.width << "x"
                  << options.height << ", " << options.fps << " fps)\n";
   if (shot) out << "screenshot: " << options.screenshot << " (t = " << shotTime << " s)\n";

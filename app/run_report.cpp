@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <ostream>
 #include <type_traits>
 
+#include "app/atomic_file.h"
 #include "app/cli.h"
 #include "app/json_writer.h"
 
@@ -191,6 +193,22 @@ std::string RunReport::summary() const {
   if (failed()) s += ", " + failureReason();
   s += "\n";
   return s;
+}
+
+int writeRunReport(const RunReport& report, const std::string& path, std::ostream& out, std::ostream& err) {
+  if (!path.empty()) {
+    const std::string problem = writeFileAtomically(path, report.json());
+    if (!problem.empty()) {
+      err << "suturesim: cannot write the report: " << problem << "\n";
+      return kExitRunFailed;
+    }
+    out << "report: " << path << "\n";
+  }
+  if (report.failed()) {
+    err << "suturesim: " << report.failureReason() << "\n";
+    return kExitRunFailed;
+  }
+  return kExitOk;
 }
 
 }  // namespace app

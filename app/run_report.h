@@ -3,6 +3,7 @@
 // written as JSON (the `suturesim run --report` contract, DESIGN.md "CLI").
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,5 +80,10 @@ class RunReport {
   std::vector<ThreadState> final_;
   engine::Energy energy_;
 };
+
+// The end of a run or replay: writes the report to `path` when one is given (atomically) and
+// says so on out. Returns kExitOk, or kExitRunFailed with the reason on err when the file cannot
+// be written or the run failed.
+int writeRunReport(const RunReport& report, const std::string& path, std::ostream& out, std::ostream& err);
 
 }  // namespace app

@@ -2,9 +2,9 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <vector>
+
+#include "app/text_file.h"
 
 #ifndef SUTURESIM_SOURCE_DIR
 #define SUTURESIM_SOURCE_DIR "."
@@ -12,15 +12,6 @@
 
 namespace app {
 namespace {
-
-bool readText(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  out = s.str();
-  return true;
-}
 
 GLuint compile(GLenum type, const std::string& source, const std::string& name, std::string& error) {
   const GLuint s = glCreateShader(type);
@@ -66,11 +57,11 @@ bool ShaderProgram::build(const std::string& dir, const std::string& vertexFile,
                           std::string& error) {
   std::string vs, fs;
   const std::string vp = dir + "/" + vertexFile, fp = dir + "/" + fragmentFile;
-  if (!readText(vp, vs)) {
+  if (!readTextFile(vp, vs)) {
     error = "cannot read shader " + vp;
     return false;
   }
-  if (!readText(fp, fs)) {
+  if (!readTextFile(fp, fs)) {
     error = "cannot read shader " + fp;
     return false;
   }
