@@ -9,6 +9,7 @@
 #include "engine/collision/closest_point.h"
 #include "engine/collision/contact.h"
 #include "engine/math/so3.h"
+#include "engine/scene/materials.h"
 #include "engine/solver/world.h"
 #include "engine/thread/initial_shape.h"
 #include "engine/topology/knot_invariants.h"
@@ -54,25 +55,25 @@ bool sceneHasContacts(SceneKind s) {
   return s == SceneKind::CylinderWrap || s == SceneKind::Knot || s == SceneKind::FastPull;
 }
 
-engine::Material realVicryl() {
-  engine::Material m;
-  m.name = "vicryl-3-0";
-  m.diameter = m.collisionDiameter = 0.25e-3;
-  m.youngModulus = 7e9;
-  m.poissonRatio = 0.35;
-  m.density = 1530;
-  m.ruptureForce = 17.4;
-  return m;
+namespace {
+engine::Material presets[2];  // real, paper: set once by loadBenchMaterials
+}  // namespace
+
+std::string loadBenchMaterials() {
+  const std::string path = engine::findMaterialsFile("bench");
+  if (path.empty()) return "no assets/materials.yaml here or above (or set SUTURESIM_ASSETS)";
+  const engine::MaterialsLoad load = engine::loadMaterials(path);
+  if (!load.library) return load.errors.front().str();
+  const char* names[2] = {"vicryl-3-0", "paper-vicryl-3-0"};
+  for (int k = 0; k < 2; ++k) {
+    const engine::Material* m = load.library->find(names[k]);
+    if (m == nullptr) return path + ": no preset '" + names[k] + "'";
+    presets[k] = *m;
+  }
+  return {};
 }
 
-engine::Material paperVicryl() {
-  engine::Material m = realVicryl();
-  m.name = "paper-vicryl-3-0";
-  m.diameter = 1.5e-3;
-  m.collisionDiameter = 0.4e-3;
-  m.youngModulus = 3e9;
-  return m;
-}
+const engine::Material& benchMaterial(bool paper) { return presets[paper ? 1 : 0]; }
 
 namespace {
 
@@ -91,7 +92,7 @@ engine::Shape cylinder(Real radius, const Vec3& axis, Real friction) {
 SceneSetup buildScene(const Case& c) {
   SceneSetup s;
   engine::ThreadDef& d = s.thread;
-  d.material = c.paperMaterial ? paperVicryl() : realVicryl();
+  d.material = benchMaterial(c.paperMaterial);
   d.segments = c.segments;
   s.world.timeStep = c.timeStep;
   const Real r = 0.5 * d.material.collisionDiameter;

@@ -58,9 +58,12 @@ struct Result {
                        ///< 0.5 s a step, or the budget), setup: ...
 };
 
-// The material presets as in assets/materials.yaml.
-engine::Material realVicryl();
-engine::Material paperVicryl();
+// Reads the presets the bench compares (vicryl-3-0 and paper-vicryl-3-0) from the project's
+// assets/materials.yaml (found as scenes find it, see engine::findMaterialsFile). Empty, or what
+// is missing; the other functions here need it to have succeeded.
+std::string loadBenchMaterials();
+// The real vicryl 3-0 preset, or the reference paper's inflated one.
+const engine::Material& benchMaterial(bool paper);
 
 // A scene as a world definition, one thread and its obstacles.
 struct SceneSetup {

@@ -58,6 +58,10 @@ int benchCommand(const CliOptions& o, std::ostream& out, std::ostream& err) {
       return kExitRunFailed;
     }
   }
+  if (const std::string problem = bench::loadBenchMaterials(); !problem.empty()) {
+    err << "suturesim: bench: " << problem << "\n";
+    return kExitRunFailed;
+  }
   std::vector<bench::Case> cases = bench::sweepCases(o.quick);
   const std::vector<bench::Case> scaling = bench::scalingCases(o.quick);
   out << "bench: " << cases.size() << " accuracy runs and " << scaling.size() << " scaling runs"

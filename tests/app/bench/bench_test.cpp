@@ -29,6 +29,8 @@ Method method(const std::string& name) {
 
 Result run(SceneKind scene, const std::string& name, int segments = 40, double h = 1e-3, double duration = 0,
            bool paper = false) {
+  const std::string problem = loadBenchMaterials();  // the tests run in the project directory
+  EXPECT_EQ(problem, "");
   const Case c{scene, method(name), paper, segments, h, duration};
   const std::vector<engine::Vec3> reference = scene == SceneKind::Pendulum ? pendulumReference(paper)
                                                                            : std::vector<engine::Vec3>{};

@@ -8,26 +8,13 @@
 #include "engine/math/so3.h"
 #include "engine/thread/initial_shape.h"
 #include "engine/xpbd/cosserat_rod.h"
+#include "tests/engine/solver/thread_fixtures.h"
 
 namespace engine::xpbd {
 namespace {
 
-Material vicryl30() {
-  Material m;
-  m.diameter = m.collisionDiameter = 0.25e-3;
-  m.youngModulus = 7e9;
-  m.poissonRatio = 0.35;
-  m.density = 1530;
-  return m;
-}
-
-Material paperVicryl30() {
-  Material m = vicryl30();
-  m.diameter = 1.5e-3;
-  m.collisionDiameter = 0.4e-3;
-  m.youngModulus = 3e9;
-  return m;
-}
+using test::paperVicryl30;
+using test::vicryl30;
 
 Quat randomQuat(int seed) {
   const Vec3 w(std::sin(1.3 * seed + 0.2), std::cos(0.7 * seed + 1.1), std::sin(2.1 * seed + 0.5));
