@@ -36,12 +36,14 @@ ConstraintSolution solveProjectedGaussSeidel(const ConstraintProblem& p, int max
           lambda(i) += (p.target(i) - velocity(i) - p.reg(i) * lambda(i)) / (p.W(i, i) + p.reg(i));
           break;
         case RowKind::Normal: {
+          const bool rubs = i + 2 < n && p.kind[i + 1] == RowKind::Tangent;
           if (!(p.W(i, i) > 0)) {  // nothing can move at this contact (all its dofs prescribed)
-            lambda.segment<3>(i).setZero();
-            i += 2;
+            lambda.segment(i, rubs ? 3 : 1).setZero();
+            i += rubs ? 2 : 0;
             break;
           }
           lambda(i) = std::max<Real>(0, lambda(i) + (p.target(i) - velocity(i)) / p.W(i, i));
+          if (!rubs) break;  // a frictionless row on its own
           // Friction of this contact: a 2x2 block solve for zero sliding, then the disk.
           const Eigen::Matrix<Real, 2, 2> Wt = p.W.block<2, 2>(i + 1, i + 1);
           // Sliding relative to the target: a moving surface's own tangential velocity.

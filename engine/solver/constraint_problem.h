@@ -17,7 +17,7 @@ struct ConstraintProblem {
   VecX base;                   ///< J v0: row velocities without impulses [m/s]
   VecX target;                 ///< bilateral: J v + reg lambda = target; normal: J v >= target
   VecX reg;                    ///< bilateral compliance term
-  std::vector<RowKind> kind;   ///< a Normal row is followed by its two Tangent rows
+  std::vector<RowKind> kind;   ///< a Normal row is followed by its two Tangent rows, or by none (frictionless)
   std::vector<Real> friction;  ///< per Normal row
 };
 

@@ -258,6 +258,10 @@ void ThreadSolver::projectLengths(Thread& thread) {
   }
 }
 
+void ThreadSolver::reprojectLengths(Thread& thread, const WorldDef& world) {
+  if (useKkt_ && world.solver.postStabilization) projectLengths(thread);
+}
+
 ThreadStepResult ThreadSolver::finish(Thread& thread, const WorldDef& world, const std::vector<Vec6>& dv,
                                       const std::vector<Real>& dmu, const std::vector<Real>& lengthImpulse) {
   const SolverSettings& s = world.solver;

@@ -57,6 +57,8 @@ class ThreadSolver {
   // solved lambda.
   ThreadStepResult finish(Thread& thread, const WorldDef& world, const std::vector<Vec6>& dv,
                           const std::vector<Real>& dmu, const std::vector<Real>& lengthImpulse);
+  // The length post-stabilisation of finish again, after something else moved the nodes.
+  void reprojectLengths(Thread& thread, const WorldDef& world);
 
  private:
   static constexpr int kNodeDofs = 6;

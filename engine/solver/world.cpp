@@ -5,6 +5,7 @@
 
 #include "engine/collision/closest_point.h"
 #include "engine/math/bezier.h"
+#include "engine/math/so3.h"
 
 namespace engine {
 namespace {
@@ -110,6 +111,29 @@ void World::dropHeldContacts() {
            std::abs(local.y()) < g.jawRadius;
   };
   contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(), held), contacts_.end());
+  // The two ends a cut made start where the node was, overlapping by a whole diameter: the
+  // blades part them, not a contact (pushing them apart a diameter in one step is no contact's
+  // correction). They collide again once they are clear of each other.
+  cutEnds_.erase(std::remove_if(cutEnds_.begin(), cutEnds_.end(),
+                                [this](const CutEnds& e) {
+                                  const Thread& head = threads_[e.head];
+                                  const Thread& tail = threads_[e.tail];
+                                  const Real clear = 0.5 * (head.material().collisionDiameter +
+                                                            tail.material().collisionDiameter);
+                                  return (head.nodes().back().x - tail.nodes().front().x).norm() > clear;
+                                }),
+                 cutEnds_.end());
+  auto cutPair = [this](const Contact& c) {
+    if (!c.threadThread()) return false;
+    for (const CutEnds& e : cutEnds_) {
+      const int last = threads_[e.head].segmentCount() - 1;
+      if ((c.a.thread == e.head && c.a.segment == last && c.b.thread == e.tail && c.b.segment == 0) ||
+          (c.b.thread == e.head && c.b.segment == last && c.a.thread == e.tail && c.a.segment == 0))
+        return true;
+    }
+    return false;
+  };
+  contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(), cutPair), contacts_.end());
 }
 
 void World::remapGrasps(int thread, int tail, int firstTail, int lost) {
@@ -150,6 +174,11 @@ void World::updateJaws(const std::map<int, Real>& jawBefore) {
     Thread tail = threads_[c.thread].splitAtNode(node);
     threads_.push_back(std::move(tail));
     const int newThread = static_cast<int>(threads_.size()) - 1;
+    // The head's last segment is a new one: a pair it headed no longer applies.
+    cutEnds_.erase(std::remove_if(cutEnds_.begin(), cutEnds_.end(),
+                                  [&](const CutEnds& e) { return e.head == c.thread; }),
+                   cutEnds_.end());
+    cutEnds_.push_back({c.thread, newThread});
     instrumentEvents_.push_back({time_, InstrumentEventKind::Cut, id, c.thread, node, 0, newThread});
     remapGrasps(c.thread, newThread, node, -1);
   }
@@ -191,9 +220,11 @@ void World::buildRows(Real h) {
         row.count += curvePointEntries(threads_[c.b.thread], c.b, dirs[d], -1, cs.polyline, row.entries + 2);
       rows_.push_back(row);
       kind.push_back(d == 0 ? RowKind::Normal : RowKind::Tangent);
-      // A separated contact may close its gap within the step (no tunnelling); a penetration is
-      // pushed out by a fraction of its depth.
-      const Real gapTarget = c.gap >= 0 ? -c.gap / h : -cs.stabilization * c.gap / h;
+      // A separated contact may close its gap within the step (no tunnelling); a penetrating one
+      // may not go deeper. Pushing it out is the end-of-step projection's (projectContacts): a
+      // push-out velocity, depth / h, would stay in the thread as energy, and the more so the
+      // smaller a subdivided step.
+      const Real gapTarget = c.gap >= 0 ? -c.gap / h : 0;
       // On a moving shape the gap closes relative to its surface, and friction acts on the
       // sliding relative to it.
       const Real surface = c.threadThread() ? 0 : dirs[d].dot(collisionShapes_[c.shape].velocityAt(c.pointB));
@@ -237,39 +268,45 @@ void World::buildRows(Real h) {
   lambda_ = Eigen::Map<VecX>(warm.data(), R);
 }
 
+void World::assembleDelassus(const std::vector<Row>& rows, MatX& W, RowResponses& out) {
+  const int R = static_cast<int>(rows.size());
+  const int K = static_cast<int>(threads_.size());
+  W.setZero(R, R);
+  // Per thread: responses to the rows that touch it, then their products with those rows.
+  out.rowsOf.assign(K, {});
+  for (int r = 0; r < R; ++r)
+    for (int e = 0; e < rows[r].count; ++e) {
+      auto& list = out.rowsOf[rows[r].entries[e].thread];
+      if (list.empty() || list.back() != r) list.push_back(r);
+    }
+  out.dv.resize(K);
+  out.dmu.resize(K);
+  std::vector<std::vector<RowEntry>> columns;
+  for (int k = 0; k < K; ++k) {
+    const std::vector<int>& mine = out.rowsOf[k];
+    if (mine.empty()) continue;
+    columns.assign(mine.size(), {});
+    for (std::size_t c = 0; c < mine.size(); ++c) {
+      const Row& row = rows[mine[c]];
+      for (int e = 0; e < row.count; ++e)
+        if (row.entries[e].thread == k) columns[c].push_back(row.entries[e]);
+    }
+    solvers_[k].responses(columns, out.dv[k], out.dmu[k]);
+    for (std::size_t c = 0; c < mine.size(); ++c)
+      for (std::size_t rr = 0; rr < mine.size(); ++rr)
+        for (const RowEntry& e : columns[rr]) W(mine[rr], mine[c]) += e.J.dot(out.dv[k][e.node].col(c));
+  }
+}
+
 void World::solveContacts(const WorldDef& def, StepReport& report) {
   const int R = static_cast<int>(rows_.size());
   const int K = static_cast<int>(threads_.size());
-  problem_.W.setZero(R, R);
   problem_.base.setZero(R);
   for (int r = 0; r < R; ++r)
     for (int e = 0; e < rows_[r].count; ++e)
       problem_.base(r) += solvers_[rows_[r].entries[e].thread].baseVelocity(rows_[r].entries[e]);
-
-  // Per thread: responses to the rows that touch it, then their products with those rows.
-  std::vector<std::vector<int>> rowsOf(K);
-  for (int r = 0; r < R; ++r)
-    for (int e = 0; e < rows_[r].count; ++e) {
-      auto& list = rowsOf[rows_[r].entries[e].thread];
-      if (list.empty() || list.back() != r) list.push_back(r);
-    }
-  std::vector<std::vector<Eigen::Matrix<Real, 6, Eigen::Dynamic>>> dvResp(K);
-  std::vector<MatX> dmuResp(K);
-  std::vector<std::vector<RowEntry>> columns;
-  for (int k = 0; k < K; ++k) {
-    if (rowsOf[k].empty()) continue;
-    columns.assign(rowsOf[k].size(), {});
-    for (std::size_t c = 0; c < rowsOf[k].size(); ++c) {
-      const Row& row = rows_[rowsOf[k][c]];
-      for (int e = 0; e < row.count; ++e)
-        if (row.entries[e].thread == k) columns[c].push_back(row.entries[e]);
-    }
-    solvers_[k].responses(columns, dvResp[k], dmuResp[k]);
-    for (std::size_t c = 0; c < rowsOf[k].size(); ++c)
-      for (std::size_t rr = 0; rr < rowsOf[k].size(); ++rr)
-        for (const RowEntry& e : columns[rr])
-          problem_.W(rowsOf[k][rr], rowsOf[k][c]) += e.J.dot(dvResp[k][e.node].col(c));
-  }
+  assembleDelassus(rows_, problem_.W, responses_);
+  const std::vector<std::vector<int>>& rowsOf = responses_.rowsOf;
 
   // Two instruments holding the same point give dependent rows: a compliance far below any
   // physical one keeps the free block regular.
@@ -289,9 +326,9 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
     for (std::size_t c = 0; c < rowsOf[k].size(); ++c) lk(c) = lambda_(rowsOf[k][c]);
     const int n = threads_[k].nodeCount();
     dv_[k].resize(n);
-    for (int i = 0; i < n; ++i) dv_[k][i] = dvResp[k][i] * lk;
-    if (dmuResp[k].rows() > 0) {
-      const VecX dmu = dmuResp[k] * lk;
+    for (int i = 0; i < n; ++i) dv_[k][i] = responses_.dv[k][i] * lk;
+    if (responses_.dmu[k].rows() > 0) {
+      const VecX dmu = responses_.dmu[k] * lk;
       dmu_[k].assign(dmu.data(), dmu.data() + dmu.size());
     }
   }
@@ -508,14 +545,15 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
       if (n.v.norm() > kDivergenceSpeed) report.diverged = true;
   }
   time_ += def.timeStep;
-  for (auto& [id, s] : instruments_) {
-    s.pose = nextPose_.at(id);
+  for (auto& [id, s] : instruments_) s.pose = nextPose_.at(id);
+  buildCollisionShapes({}, 0);
+  if (report.nanCount == 0 && !contacts_.empty() && !projectContacts(def)) report.contactOverrun = true;
+  for (const auto& [id, s] : instruments_) {
     const Grasp& g = s.grasp;
     if (!g.active()) continue;
     const Vec3 p = contactCurve(threads_[g.thread], g.segment, def.contact.polyline).position(g.u);
     report.maxGraspError = std::max(report.maxGraspError, (p - (s.pose.tip + s.pose.orientation * g.anchor)).norm());
   }
-  buildCollisionShapes({}, 0);
   checkEndGaps(def, report);
 
   for (const Thread& thread : threads_) {
@@ -528,40 +566,146 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   return report;
 }
 
-void World::checkEndGaps(const WorldDef& def, StepReport& report) const {
+World::EndGap World::endGap(const Contact& c, const WorldDef& def) const {
   // The contact rows are linear in the step; a step that moves far against the radius (a strand
   // sliding off another, a fast turn) can end deeper than they allow, or through; a strand that
   // went through counts as deep.
   constexpr Real kAllowed = 0.1;  // of the thread radius: the penetration limit
   const bool polyline = def.contact.polyline;
+  const Thread& ta = threads_[c.a.thread];
+  const CubicBezier ca = contactCurve(ta, c.a.segment, polyline);
+  const Real ra = 0.5 * ta.material().collisionDiameter;
+  EndGap e{c.a, c.b, c.normal, 0, kAllowed * ra};
+  if (c.threadThread()) {
+    const Thread& tb = threads_[c.b.thread];
+    const CubicBezier cb = contactCurve(tb, c.b.segment, polyline);
+    const Real rb = 0.5 * tb.material().collisionDiameter;
+    const CurvePair cp = closestPointsBetweenCurves(ca, cb);
+    e.a.u = cp.u;
+    e.b.u = cp.v;
+    // Through when the contact's own points changed sides from close by (a far speculative
+    // contact may just have swept round the other strand); the closest points may legitimately
+    // face another way where the strands curve round each other. A strand that went through is
+    // pushed back to the side it came from.
+    const Vec3 d = ca.position(cp.u) - cb.position(cp.v);
+    const bool through =
+        c.normal.dot(ca.position(c.a.u) - cb.position(c.b.u)) < 0 && c.normal.dot(d) < 0 && c.gap < ra + rb;
+    const Real distance = d.norm();
+    if (through) e.normal = c.normal;
+    else if (distance > 1e-9 * (ra + rb)) e.normal = d / distance;
+    e.gap = (through ? -distance : distance) - ra - rb - def.contact.tolerance;
+    e.allowed = kAllowed * std::min(ra, rb);
+  } else {
+    const Shape& shape = collisionShapes_[c.shape];
+    const Vec3 p = ca.position(c.a.u);
+    const SurfacePoint sp = c.triangle < 0 ? shape.closest(p) : shape.closestOnTriangle(c.triangle, p);
+    e.normal = sp.normal;
+    e.gap = sp.distance - ra - def.contact.tolerance;
+  }
+  return e;
+}
+
+bool World::projectContacts(const WorldDef& def) {
+  // Post-stabilisation of the contacts (Cline and Pai 2003), as projectLengths does for the
+  // lengths: the step's rows are linear, and turning frames and the length projection leave the
+  // end-of-step curves off them by second-order terms that a tightening knot accumulates. Move
+  // the nodes, not the velocities, so that each contact ends outside, re-measured at its new
+  // closest points, in the metric of the step's system (its responses): it adds no energy. The
+  // grasps are held where they are.
+  constexpr Real kSlack = 0.3;  // of the allowance: penetrations this shallow are left alone
+  const ContactSettings& cs = def.contact;
+  std::vector<Row> rows;
+  std::vector<Real> target;
+  bool needed = false;
+  std::vector<RowKind> kind;
+  std::vector<Real> friction;
   for (const Contact& c : contacts_) {
-    const Thread& ta = threads_[c.a.thread];
-    const CubicBezier ca = contactCurve(ta, c.a.segment, polyline);
-    const Real ra = 0.5 * ta.material().collisionDiameter;
-    Real gap = 0, allowed = kAllowed * ra;
-    if (c.threadThread()) {
-      const Thread& tb = threads_[c.b.thread];
-      const CubicBezier cb = contactCurve(tb, c.b.segment, polyline);
-      const Real rb = 0.5 * tb.material().collisionDiameter;
-      const CurvePair cp = closestPointsBetweenCurves(ca, cb);
-      // Through when the side flipped from close by; a far speculative contact may just have
-      // swept round the other strand.
-      const Vec3 d = ca.position(cp.u) - cb.position(cp.v);
-      const bool through = c.normal.dot(d) < 0 && c.gap < ra + rb;
-      gap = (through ? -d.norm() : d.norm()) - ra - rb - def.contact.tolerance;
-      allowed = kAllowed * std::min(ra, rb);
-    } else {
-      const Shape& shape = collisionShapes_[c.shape];
-      const SurfacePoint sp = c.triangle < 0 ? shape.closest(ca.position(c.a.u))
-                                             : shape.closestOnTriangle(c.triangle, ca.position(c.a.u));
-      gap = sp.distance - ra - def.contact.tolerance;
+    const EndGap e = endGap(c, def);
+    // The normal, then two tangent rows under the contact's friction: sliding along an
+    // inextensible thread is the cheapest way out, and without them the projection would slip
+    // where friction holds.
+    const Vec3 t1 = e.normal.unitOrthogonal();
+    const Vec3 dirs[3] = {e.normal, t1, e.normal.cross(t1)};
+    for (int d = 0; d < 3; ++d) {
+      Row row;
+      row.count = curvePointEntries(threads_[c.a.thread], e.a, dirs[d], 1, cs.polyline, row.entries);
+      if (c.threadThread())
+        row.count += curvePointEntries(threads_[c.b.thread], e.b, dirs[d], -1, cs.polyline, row.entries + 2);
+      rows.push_back(row);
+      kind.push_back(d == 0 ? RowKind::Normal : RowKind::Tangent);
+      target.push_back(d > 0 ? 0 : e.gap >= 0 ? -e.gap : -cs.stabilization * e.gap);
+      friction.push_back(d == 0 ? c.friction : 0);
     }
-    const Real penetration = std::max<Real>(0, -gap);
+    needed |= e.gap < -kSlack * e.allowed;
+  }
+  if (!needed) return true;
+  for (const auto& [id, s] : instruments_) {
+    const Grasp& g = s.grasp;
+    if (!g.active() || !prepared_[g.thread]) continue;
+    const CurveLocation at{g.thread, g.segment, g.u};
+    const Vec3 miss = s.pose.tip + s.pose.orientation * g.anchor -
+                      contactCurve(threads_[g.thread], g.segment, cs.polyline).position(g.u);
+    for (int d = 0; d < 3; ++d) {
+      Row row;
+      row.count = curvePointEntries(threads_[g.thread], at, Vec3::Unit(d), 1, cs.polyline, row.entries);
+      rows.push_back(row);
+      kind.push_back(RowKind::Bilateral);
+      target.push_back(miss(d));
+      friction.push_back(0);
+    }
+  }
+  const int R = static_cast<int>(rows.size());
+  ConstraintProblem p;
+  assembleDelassus(rows, p.W, projection_);
+  p.base.setZero(R);
+  p.target = Eigen::Map<VecX>(target.data(), R);
+  p.reg.setZero(R);
+  p.kind = std::move(kind);
+  p.friction = std::move(friction);
+  // Two contacts of one strand pair can be the same rows (W singular): a compliance far below
+  // any physical one keeps the solve regular.
+  for (int i = 0; i < R; ++i) p.reg(i) = 1e-12 * p.W(i, i);
+  VecX x = VecX::Zero(R);
+  solveActiveSet(p, def.solver.maxIterations, def.solver.tolerance, x);
+  // A cleanup of penetrations within the allowance moves nodes by a fraction of the radius; a
+  // move beyond the radius, or a turn beyond kMaxTurn, is an infeasible set of contacts (strands
+  // squeezed past each other): refuse it, and let the step be redone in halves.
+  constexpr Real kMaxTurn = 0.3;  // [rad]
+  std::vector<std::vector<Vec6>> moves(threads_.size());
+  for (std::size_t k = 0; k < threads_.size(); ++k) {
+    const std::vector<int>& mine = projection_.rowsOf[k];
+    if (mine.empty()) continue;
+    VecX xk(mine.size());
+    for (std::size_t c = 0; c < mine.size(); ++c) xk(c) = x(mine[c]);
+    const Real radius = 0.5 * threads_[k].material().collisionDiameter;
+    for (int i = 0; i < threads_[k].nodeCount(); ++i) {
+      moves[k].push_back(projection_.dv[k][i] * xk);
+      const Vec6& dq = moves[k].back();
+      if (!dq.allFinite() || dq.head<3>().norm() > radius || dq.tail<3>().norm() > kMaxTurn) return false;
+    }
+  }
+  for (std::size_t k = 0; k < threads_.size(); ++k) {
+    if (moves[k].empty()) continue;
+    auto& nodes = threads_[k].nodes();
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      nodes[i].x += moves[k][i].head<3>();
+      nodes[i].q = (expQuat(moves[k][i].tail<3>()) * nodes[i].q).normalized();
+    }
+    // The responses keep the lengths to first order only.
+    solvers_[k].reprojectLengths(threads_[k], def);
+  }
+  return true;
+}
+
+void World::checkEndGaps(const WorldDef& def, StepReport& report) const {
+  for (const Contact& c : contacts_) {
+    const EndGap e = endGap(c, def);
+    const Real penetration = std::max<Real>(0, -e.gap);
     if (c.threadThread()) report.maxThreadPenetration = std::max(report.maxThreadPenetration, penetration);
     else report.maxShapePenetration = std::max(report.maxShapePenetration, penetration);
     // Beyond the allowance and deeper than at the start (by more than round-off and the sway of
     // a resting contact): a resting overlap, the initial sagitta of a wrap, is not this step's.
-    report.contactOverrun |= penetration > allowed && c.gap - gap > 0.1 * allowed;
+    report.contactOverrun |= penetration > e.allowed && c.gap - e.gap > 0.1 * e.allowed;
   }
 }
 

@@ -89,12 +89,37 @@ class World {
   void buildRows(Real h);
   std::pair<Vec3, Vec3> contactTangents(const Contact& c) const;
   void solveContacts(const WorldDef& def, StepReport& report);
+  // The rows' Delassus operator W = J K^-1 J^T and each thread's responses to them.
+  struct Row;
+  struct RowResponses {
+    std::vector<std::vector<int>> rowsOf;  // per thread: the rows that touch it
+    std::vector<std::vector<Eigen::Matrix<Real, 6, Eigen::Dynamic>>> dv;  // per thread and node
+    std::vector<MatX> dmu;  // per thread: length multiplier changes
+  };
+  void assembleDelassus(const std::vector<Row>& rows, MatX& W, RowResponses& out);
+  // A contact re-measured on the current curves: its closest points, normal and gap, and the
+  // penetration allowed (10% of the thinner radius).
+  struct EndGap {
+    CurveLocation a, b;
+    Vec3 normal;
+    Real gap, allowed;
+  };
+  EndGap endGap(const Contact& c, const WorldDef& def) const;
+  // Moves the nodes (not the velocities) so that the contacts end outside (see world.cpp); false
+  // when it refused an infeasible move.
+  bool projectContacts(const WorldDef& def);
   void breakThreads(StepReport& report);
   // Collision shapes: the static ones, then the instruments' capsules at their poses (id order),
   // moving to `next` in h (h = 0 or no entry: at rest).
   void buildCollisionShapes(const std::map<int, InstrumentPose>& next, Real h);
-  // Contacts of a grasped thread inside the jaws that hold it: the attachment holds it there.
+  // Drops the contacts of a grasped thread inside the jaws that hold it (the attachment holds it
+  // there), and those between the two ends of a cut until they part.
   void dropHeldContacts();
+  // The ends of a cut (the head thread's last segment, the tail thread's first) until they part.
+  struct CutEnds {
+    int head, tail;
+  };
+  std::vector<CutEnds> cutEnds_;
   // After a thread split into `thread` and `tail` (numbering of the tail: old segment
   // `firstTail` is its segment 0): grasps follow the piece; a grasp on `lost` (a removed
   // segment, or -1) is dropped.
@@ -130,6 +155,7 @@ class World {
     int count = 0;
   };
   std::vector<Row> rows_;
+  RowResponses responses_, projection_;
   ConstraintProblem problem_;
   VecX lambda_;
   std::vector<std::vector<Vec6>> dv_;

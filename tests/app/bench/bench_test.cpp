@@ -75,15 +75,16 @@ TEST(bench_bezier, PassesTheContactScenesAtRealParameters) {
 
 // No length constraint: the 15 N stretch lengthens by F / (E A) = 4.37e-2 (measured 4.365e-2),
 // and the knot's curved start, whose segments' Bezier lengths are -25% to +1.5% off their rest
-// lengths, rings (8.7 N in the first step, 1 N on the tails) until it breaks the real thread
-// (measured: rupture at step 42 of h = 1 ms, 10.7% elongation just before; the inflated
-// thread breaks in its first step).
-TEST(bench_alternatives, NoLengthConstraintStretchesAndBreaksInTheKnot) {
+// lengths, rings (8.7 N in the first step, 1 N on the tails): its segments stretch by 2.4% and
+// the knot comes undone within 0.06 s (measured: `topology` at step 60 of h = 1 ms). Before the
+// contacts' end-of-step projection, penetrations pushed out by velocity fed the ringing until it
+// broke the real thread at step 42.
+TEST(bench_alternatives, NoLengthConstraintStretchesAndLosesTheKnot) {
   EXPECT_GT(run(SceneKind::Stretch15, "no-length").elongation, 4e-2);
   const Result knot = run(SceneKind::Knot, "no-length", 60, 1e-3, 0.06);
   EXPECT_TRUE(knot.failed);
-  EXPECT_EQ(knot.reason, "rupture");
-  EXPECT_GT(knot.elongation, 4e-2);
+  EXPECT_EQ(knot.reason, "topology");
+  EXPECT_GT(knot.elongation, 1e-2);
 }
 
 // Chord-length constraint: it keeps the chords, not the curve the thread is drawn and collides

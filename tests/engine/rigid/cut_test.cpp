@@ -80,7 +80,12 @@ TEST(Cut, ScissorsCutTheThreadInTwoWhoseLengthsAddUp) {
   EXPECT_EQ(after.thread, 1);
   EXPECT_EQ(after.segment, before.segment - 18);
   EXPECT_EQ(after.u, before.u);
-  for (int s = 0; s < 20; ++s) ASSERT_EQ(world.step().nanCount, 0);
+  for (int s = 0; s < 20; ++s) {
+    const StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0);
+    // The new ends start overlapping by a diameter: the blades part them, not a contact push.
+    EXPECT_LT(r.maxThreadPenetration, 1e-12) << "step " << s << " after the cut";
+  }
   EXPECT_LT((test::threadPoint(world.threads()[1], after.segment, after.u) -
              test::anchorPoint(world.instrument(driver))).norm(),
             1e-6);

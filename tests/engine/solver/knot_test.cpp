@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
@@ -65,6 +67,96 @@ TEST(Knot, PreTiedKnotReleasedAtOnceSpringsOpen) {
   std::printf("knot released at once: %s -> %s, max elongation %.3f\n", knotTypeName(before.type),
               knotTypeName(after.type), elongation);
   EXPECT_FALSE(after.sameKnot(before));
+}
+
+// Figure 9: the relaxed knot pulled by both ends with a force rising to 10 N over 2 s, then held.
+struct Tightening {
+  KnotInvariants before, after;
+  Real penetration = 0, maxTension = 0, radius = 0;
+  int nan = 0;
+  Real holdStartEnergy = 0, holdEndEnergy = 0, holdPeakEnergy = 0;
+};
+
+Tightening tighten(const std::vector<std::string>& overrides) {
+  const SceneLoad load = loadScene("assets/scenes/knot-tighten.yaml", overrides);
+  EXPECT_TRUE(load.scene.has_value());
+  Tightening out;
+  if (!load.scene) return out;
+  const Scene& scene = *load.scene;
+  World world(scene.world);
+  world.createThread(scene.threads[0]);
+  out.radius = 0.5 * scene.threads[0].material.collisionDiameter;
+  out.before = knotOf(world.threads()[0]);
+  const Real holdStart = 2.6 + 0.05;  // the ramp ends at 2.6 s; its last transient passes first
+  while (world.time() < scene.duration - 1e-9) {
+    const StepReport r = world.step();
+    out.nan += r.nanCount;
+    out.penetration = std::max(out.penetration, r.maxThreadPenetration);
+    out.maxTension = std::max(out.maxTension, r.maxTension);
+    const Real kinetic = world.energy().kinetic;
+    if (world.time() >= holdStart && out.holdStartEnergy == 0) out.holdStartEnergy = kinetic;
+    if (world.time() >= holdStart) out.holdPeakEnergy = std::max(out.holdPeakEnergy, kinetic);
+    out.holdEndEnergy = kinetic;
+  }
+  EXPECT_EQ(world.threads().size(), 1u) << "the thread broke";
+  out.after = knotOf(world.threads()[0]);
+  std::printf("tightened: %s -> %s, peak tension %.2f N, max self-penetration %.2e m (%.1f%% of r), kinetic "
+              "energy held at 10 N: %.2e J -> %.2e J (peak %.2e J)\n",
+              knotTypeName(out.before.type), knotTypeName(out.after.type), out.maxTension, out.penetration,
+              100 * out.penetration / out.radius, out.holdStartEnergy, out.holdEndEnergy, out.holdPeakEnergy);
+  return out;
+}
+
+TEST(Knot, TightensTo10NAndStaysTheSameKnotInTheRealThread) {
+  const Tightening t = tighten({});
+  EXPECT_EQ(t.nan, 0);
+  EXPECT_NE(t.before.type, KnotType::Unknot);
+  EXPECT_TRUE(t.after.sameKnot(t.before));
+  EXPECT_GT(t.maxTension, 9.9);  // the pull reached the knot
+  EXPECT_LT(t.penetration, 0.1 * t.radius);
+  // No jitter: held at 10 N the knot comes to rest; its kinetic energy never climbs back above
+  // where the hold began and ends below it.
+  EXPECT_LE(t.holdPeakEnergy, t.holdStartEnergy * 1.01 + 1e-15);
+  EXPECT_LT(t.holdEndEnergy, t.holdStartEnergy);
+}
+
+TEST(Knot, TightensTo10NAndStaysTheSameKnotWithThePapersParameters) {
+  // The inflated thread (Jourdes 2022, section 4: 1.5 mm, E = 3 GPa, 0.4 mm collision diameter)
+  // is 570 times stiffer in bending: in the 5 mm knot its relaxing rest shape alone breaks it, so
+  // the knot is 12 mm round, 1.2 mm between strands, in 12 cm of thread (1 mm segments).
+  const Tightening t = tighten({"thread.material=paper-vicryl-3-0", "thread.length=0.12",
+                                "thread.shape={type: overhand_knot, size: 0.012, clearance: 1.2e-3}"});
+  EXPECT_EQ(t.nan, 0);
+  EXPECT_TRUE(t.after.sameKnot(t.before));
+  EXPECT_GT(t.maxTension, 9.9);
+  EXPECT_LT(t.penetration, 0.1 * t.radius);
+  EXPECT_LE(t.holdPeakEnergy, t.holdStartEnergy * 1.01 + 1e-15);
+  EXPECT_LT(t.holdEndEnergy, t.holdStartEnergy);
+}
+
+// The relaxed knot's ends dragged apart at 0.5 m/s: the strands sweep 0.5 mm, four radii, per
+// step through the knot. Measured: still the left trefoil, no NaN; the deepest self-penetration
+// is 1.02e-4 m (0.82 r), for 2 steps while the strands sweep, and 2.5e-6 m (2% of r) once held.
+TEST(Knot, FastPullOfTheKnotStaysStable) {
+  const SceneLoad load = loadScene("assets/scenes/knot-fast-pull.yaml");
+  ASSERT_TRUE(load.scene.has_value());
+  const Scene& scene = *load.scene;
+  World world(scene.world);
+  world.createThread(scene.threads[0]);
+  const Real radius = 0.5 * scene.threads[0].material.collisionDiameter;
+  const KnotInvariants before = knotOf(world.threads()[0]);
+  Real penetration = 0, held = 0;
+  while (world.time() < scene.duration - 1e-9) {
+    const StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0);
+    penetration = std::max(penetration, r.maxThreadPenetration);
+    if (world.time() > 0.65) held = std::max(held, r.maxThreadPenetration);
+  }
+  ASSERT_EQ(world.threads().size(), 1u) << "the thread broke";
+  std::printf("fast pull: self-penetration at most %.2e m, %.2e m once held\n", penetration, held);
+  EXPECT_TRUE(knotOf(world.threads()[0]).sameKnot(before));
+  EXPECT_LT(penetration, radius);
+  EXPECT_LT(held, 0.1 * radius);
 }
 
 }  // namespace
