@@ -8,6 +8,7 @@ add_library(suturesim_engine
   thread/initial_shape.cpp
   solver/thread_solver.cpp
   solver/world.cpp
+  solver/world_needles.cpp
   solver/constraint_problem.cpp
   collision/closest_point.cpp
   collision/contact.cpp
@@ -15,6 +16,7 @@ add_library(suturesim_engine
   collision/shape.cpp
   collision/triangle_mesh.cpp
   rigid/instrument.cpp
+  rigid/needle.cpp
   xpbd/cosserat_rod.cpp
   topology/writhe.cpp
   topology/knot_diagram.cpp

@@ -81,6 +81,11 @@ void World::removeInstrument(int id) {
   const InstrumentState& s = instruments_.at(id);
   if (s.grasp.active())
     instrumentEvents_.push_back({time_, InstrumentEventKind::Drop, id, s.grasp.thread, s.grasp.segment, s.grasp.u, -1});
+  for (auto& [nid, n] : needles_)
+    if (n.grasp.instrument == id) {
+      needleEvents_.push_back({time_, NeedleEventKind::Release, nid, id, n.grasp.angle, 0});
+      n.grasp = NeedleGrasp{};
+    }
   instruments_.erase(id);
   buildCollisionShapes({}, 0);
 }
@@ -95,6 +100,13 @@ void World::buildCollisionShapes(const std::map<int, InstrumentPose>& next, Real
     const InstrumentShapes parts = instrumentShapes(s.def, s.pose, q != next.end() ? q->second : s.pose, h);
     collisionShapes_.insert(collisionShapes_.end(), parts.begin(), parts.end());
     shapeOwner_.insert(shapeOwner_.end(), kInstrumentShapes, id);
+  }
+  shapeNeedle_.assign(collisionShapes_.size(), -1);
+  for (const auto& [id, n] : needles_) {
+    const std::vector<Shape> parts = needleShapes(n.def, n.pose, needlePoseAfter(n, next), h);
+    collisionShapes_.insert(collisionShapes_.end(), parts.begin(), parts.end());
+    shapeOwner_.insert(shapeOwner_.end(), parts.size(), -1);
+    shapeNeedle_.insert(shapeNeedle_.end(), parts.size(), id);
   }
 }
 
@@ -124,6 +136,7 @@ void World::remapGrasps(int thread, int tail, int firstTail, int lost) {
       g.segment -= firstTail;
     }
   }
+  remapNeedles(thread, tail, firstTail, lost);
 }
 
 void World::updateJaws(const std::map<int, Real>& jawBefore) {
@@ -135,7 +148,7 @@ void World::updateJaws(const std::map<int, Real>& jawBefore) {
           {time_, InstrumentEventKind::Release, id, s.grasp.thread, s.grasp.segment, s.grasp.u, -1});
       s.grasp = Grasp{};
     }
-    if (!closing) continue;
+    if (!closing || needleHeldBy(id) >= 0) continue;
     const JawCapture c = captureBetweenJaws(s.def, s.pose, threads_, def_.contact.polyline);
     if (c.thread < 0) continue;
     if (s.def.kind == InstrumentKind::NeedleDriver) {
@@ -229,6 +242,28 @@ void World::buildRows(Real h) {
     graspRows_.push_back(id);
   }
 
+  // Swage attachments: the same three rows, to the swage where the needle ends the step.
+  needleRows_.clear();
+  for (const auto& [id, n] : needles_) {
+    const Grasp& g = n.attachment;
+    if (!g.active() || !prepared_[g.thread]) continue;
+    const Thread& t = threads_[g.thread];
+    const Vec3 p0 = contactCurve(t, g.segment, cs.polyline).position(g.u);
+    const Vec3 anchor = needlePoseAfter(n, nextPose_).toWorld(g.anchor);
+    for (int d = 0; d < 3; ++d) {
+      Row row;
+      row.count = curvePointEntries(t, CurveLocation{g.thread, g.segment, g.u}, Vec3::Unit(d), 1, cs.polyline,
+                                    row.entries);
+      rows_.push_back(row);
+      kind.push_back(RowKind::Bilateral);
+      target.push_back((anchor(d) - p0(d)) / h);
+      reg.push_back(0);
+      friction.push_back(0);
+      warm.push_back(0);
+    }
+    needleRows_.push_back(id);
+  }
+
   const int R = static_cast<int>(rows_.size());
   problem_.kind = kind;
   problem_.friction = friction;
@@ -273,7 +308,7 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
 
   // Two instruments holding the same point give dependent rows: a compliance far below any
   // physical one keeps the free block regular.
-  const int graspStart = R - 3 * static_cast<int>(graspRows_.size());
+  const int graspStart = R - 3 * static_cast<int>(graspRows_.size() + needleRows_.size());
   for (int i = graspStart; i < R; ++i) problem_.reg(i) = 1e-12 * problem_.W(i, i);
 
   const SolverSettings& s = def.solver;
@@ -321,6 +356,12 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
 StepReport World::step() {
   breakEvents_.clear();
   instrumentEvents_.clear();
+  needleEvents_.clear();
+  for (auto& [id, n] : needles_) {
+    n.impulses.clear();
+    n.swageImpulse.setZero();
+    n.contactImpulse = 0;
+  }
   // Kinematic bodies (DESIGN.md step 1): this step's goal, the target under the speed limits.
   std::map<int, Real> jawBefore;
   for (auto& [id, s] : instruments_) {
@@ -335,6 +376,8 @@ StepReport World::step() {
     s.contactForce = s.contactImpulse / def_.timeStep;
     s.graspForce = s.graspImpulse.norm() / def_.timeStep;
   }
+  finishNeedleLoads(def_.timeStep);
+  updateNeedleJaws(jawBefore);
   updateJaws(jawBefore);
   buildCollisionShapes({}, 0);
   ++steps_;
@@ -343,7 +386,8 @@ StepReport World::step() {
 }
 
 World::Snapshot World::snapshot() const {
-  Snapshot s{{}, {}, warmStart_, instruments_, time_, breakEvents_.size(), instrumentEvents_.size()};
+  Snapshot s{{}, {}, warmStart_, instruments_, needles_, time_, breakEvents_.size(), instrumentEvents_.size(),
+             needleEvents_.size()};
   for (const Thread& t : threads_) {
     s.nodes.push_back(t.nodes());
     std::vector<Real>& tension = s.tensions.emplace_back();
@@ -362,6 +406,8 @@ void World::restore(const Snapshot& s) {
   time_ = s.time;
   breakEvents_.resize(s.events);
   instrumentEvents_.resize(s.instrumentEvents);
+  needles_ = s.needles;
+  needleEvents_.resize(s.needleEvents);
 }
 
 StepReport World::advance(Real h, int depth) {
@@ -471,6 +517,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   }
   detector_.detect(threads_, motion_, collisionShapes_, def.contact, def.timeStep, 2 * longest, contacts_);
   dropHeldContacts();
+  dropSwageContacts();
   contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
                                  [this](const Contact& c) {
                                    return !prepared_[c.a.thread] || (c.threadThread() && !prepared_[c.b.thread]);
@@ -489,6 +536,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   buildRows(def.timeStep);
   report.iterations = 1;
   if (!rows_.empty()) solveContacts(def, report);
+  collectNeedleLoads();
   if (contacts_.empty()) warmStart_.clear();
 
   for (int k = 0; k < K; ++k) {
@@ -515,6 +563,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
     const Vec3 p = contactCurve(threads_[g.thread], g.segment, def.contact.polyline).position(g.u);
     report.maxGraspError = std::max(report.maxGraspError, (p - (s.pose.tip + s.pose.orientation * g.anchor)).norm());
   }
+  moveNeedles();
   buildCollisionShapes({}, 0);
   checkEndGaps(def, report);
 
@@ -629,6 +678,17 @@ std::uint64_t World::stateHash() const {
     mix(&s.grasp.thread, sizeof s.grasp.thread);
     mix(&s.grasp.segment, sizeof s.grasp.segment);
     mix(&s.grasp.u, sizeof s.grasp.u);
+  }
+  for (const auto& [id, n] : needles_) {
+    mix(&id, sizeof id);
+    mix(n.pose.position.data(), 3 * sizeof(Real));
+    mix(n.pose.rotation.data(), 9 * sizeof(Real));
+    mix(&n.grasp.instrument, sizeof n.grasp.instrument);
+    mix(&n.grasp.angle, sizeof n.grasp.angle);
+    mix(&n.attachment.thread, sizeof n.attachment.thread);
+    mix(&n.attachment.segment, sizeof n.attachment.segment);
+    mix(&n.attachment.u, sizeof n.attachment.u);
+    mix(&n.bent, sizeof n.bent);
   }
   return hash;
 }

@@ -4,11 +4,13 @@
 
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "engine/collision/contact.h"
 #include "engine/collision/shape.h"
 #include "engine/rigid/instrument.h"
+#include "engine/rigid/needle.h"
 #include "engine/solver/constraint_problem.h"
 #include "engine/solver/settings.h"
 #include "engine/solver/step_report.h"
@@ -49,8 +51,25 @@ class World {
   // The static shapes, then each instrument's capsules (in id order) at its current pose: the
   // shapes contacts().shape refers to.
   const std::vector<Shape>& collisionShapes() const { return collisionShapes_; }
-  // The instrument id a collision shape belongs to, -1 for a static shape.
+  // The instrument id a collision shape belongs to, -1 for a static shape or a needle's.
   int shapeOwner(int collisionShape) const { return shapeOwner_[collisionShape]; }
+
+  // Adds a needle at def.pose; def must pass validateNeedleDef (checkNeedle says why not).
+  // With a thread (its index), that thread's first or last point is tied to the swage by three
+  // bilateral rows; the first step closes any distance between them. It starts free (resting).
+  // Returns its id (ids are never reused). Its capsules follow the instruments' in
+  // collisionShapes().
+  int addNeedle(const NeedleDef& def, int thread = -1, ThreadEnd end = ThreadEnd::First);
+  // Empty when addNeedle may take these; otherwise a sentence naming the problem.
+  std::string checkNeedle(const NeedleDef& def, int thread) const;
+  bool hasNeedle(int id) const { return needles_.count(id) > 0; }
+  // Pose, grasp, attachment and the last step's loads (id must exist).
+  const NeedleState& needle(int id) const { return needles_.at(id); }
+  const std::map<int, NeedleState>& needles() const { return needles_; }
+  // Grasps, releases, bends and detachments of the last step, in order.
+  const std::vector<NeedleEvent>& needleEvents() const { return needleEvents_; }
+  // The needle id a collision shape belongs to, -1 for any other shape.
+  int shapeNeedle(int collisionShape) const { return shapeNeedle_[collisionShape]; }
 
   // Advances by one time step and reports its health. Events of this step are in breakEvents().
   StepReport step();
@@ -75,9 +94,11 @@ class World {
     std::vector<std::vector<Real>> tensions;
     std::map<std::uint64_t, Vec3> warmStart;
     std::map<int, InstrumentState> instruments;
+    std::map<int, NeedleState> needles;
     Real time = 0;
     std::size_t events = 0;
     std::size_t instrumentEvents = 0;
+    std::size_t needleEvents = 0;
   };
   Snapshot snapshot() const;
   void restore(const Snapshot& s);
@@ -105,6 +126,25 @@ class World {
   // penetrations and flags the step when one went deeper than allowed.
   void checkEndGaps(const WorldDef& def, StepReport& report) const;
 
+  // Needles (engine/rigid/needle.h). Where a needle ends the (sub)step whose instrument poses
+  // are `next`: with its driver, or where it rests.
+  Pose needlePoseAfter(const NeedleState& n, const std::map<int, InstrumentPose>& next) const;
+  // The needle a driver holds, -1 for none.
+  int needleHeldBy(int instrument) const;
+  // Contacts of the attached thread at the swage, where the thread enters the needle.
+  void dropSwageContacts();
+  // This (sub)step's swage and contact impulses on each needle, in its frame (after the solve).
+  void collectNeedleLoads();
+  // Needles follow their drivers to the end of the (sub)step; the swage error is measured.
+  void moveNeedles();
+  // Forces and bending moments of the step, and the Bent event.
+  void finishNeedleLoads(Real h);
+  // Jaw transitions for needles: a closing driver grasps a needle between its jaws, an opening
+  // one lets it go.
+  void updateNeedleJaws(const std::map<int, Real>& jawBefore);
+  // remapGrasps for the swage attachments; a lost swage segment detaches the thread.
+  void remapNeedles(int thread, int tail, int firstTail, int lost);
+
   WorldDef def_;
   std::vector<Thread> threads_;
   std::vector<Shape> shapes_;
@@ -117,6 +157,11 @@ class World {
   std::vector<int> graspRows_;             // instrument of each grasp row triple, in row order
   Real stepEnd_ = 0;                       // time at which the instruments reach their goal [s]
   std::vector<BreakEvent> breakEvents_;
+  std::map<int, NeedleState> needles_;
+  int nextNeedle_ = 0;
+  std::vector<NeedleEvent> needleEvents_;
+  std::vector<int> shapeNeedle_;  // needle id of each collision shape, -1 for others
+  std::vector<int> needleRows_;   // needle of each swage row triple, in row order (after the grasps)
   std::vector<ThreadSolver> solvers_;
   std::vector<char> prepared_;
   ContactDetector detector_;
