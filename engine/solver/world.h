@@ -61,7 +61,7 @@ class World {
   // collisionShapes().
   int addNeedle(const NeedleDef& def, int thread = -1, ThreadEnd end = ThreadEnd::First);
   // Empty when addNeedle may take these; otherwise a sentence naming the problem.
-  std::string checkNeedle(const NeedleDef& def, int thread) const;
+  std::string checkNeedle(const NeedleDef& def, int thread, ThreadEnd end = ThreadEnd::First) const;
   bool hasNeedle(int id) const { return needles_.count(id) > 0; }
   // Pose, grasp, attachment and the last step's loads (id must exist).
   const NeedleState& needle(int id) const { return needles_.at(id); }
@@ -129,6 +129,8 @@ class World {
   // Needles (engine/rigid/needle.h). Where a needle ends the (sub)step whose instrument poses
   // are `next`: with its driver, or where it rests.
   Pose needlePoseAfter(const NeedleState& n, const std::map<int, InstrumentPose>& next) const;
+  // The thread point at a thread's end (anchor zero).
+  Grasp swagedEnd(int thread, ThreadEnd end) const;
   // The needle a driver holds, -1 for none.
   int needleHeldBy(int instrument) const;
   // Contacts of the attached thread at the swage, where the thread enters the needle.

@@ -7,12 +7,25 @@
 
 namespace engine {
 
-std::string World::checkNeedle(const NeedleDef& def, int thread) const {
+std::string World::checkNeedle(const NeedleDef& def, int thread, ThreadEnd end) const {
   if (std::string problem = validateNeedleDef(def); !problem.empty()) return problem;
   if (thread < -1 || thread >= static_cast<int>(threads_.size()))
     return "needle thread " + std::to_string(thread) + " does not exist (the world has " +
            std::to_string(threads_.size()) + " threads)";
+  if (thread < 0) return {};
+  // A double-armed suture has a needle at each end, never two at one.
+  const Grasp at = swagedEnd(thread, end);
+  for (const auto& [id, n] : needles_)
+    if (n.attachment.active() && n.attachment.thread == at.thread && n.attachment.segment == at.segment &&
+        n.attachment.u == at.u)
+      return "thread " + std::to_string(thread) + "'s " + (end == ThreadEnd::First ? "first" : "last") +
+             " end is already swaged to needle " + std::to_string(id);
   return {};
+}
+
+Grasp World::swagedEnd(int thread, ThreadEnd end) const {
+  const int last = threads_[thread].segmentCount() - 1;
+  return end == ThreadEnd::First ? Grasp{thread, 0, 0, Vec3::Zero()} : Grasp{thread, last, 1, Vec3::Zero()};
 }
 
 int World::addNeedle(const NeedleDef& def, int thread, ThreadEnd end) {
@@ -20,9 +33,8 @@ int World::addNeedle(const NeedleDef& def, int thread, ThreadEnd end) {
   n.def = def;
   n.pose = def.pose;
   if (thread >= 0) {
-    const int last = threads_[thread].segmentCount() - 1;
-    n.attachment = end == ThreadEnd::First ? Grasp{thread, 0, 0, needleArcPoint(def, 0)}
-                                           : Grasp{thread, last, 1, needleArcPoint(def, 0)};
+    n.attachment = swagedEnd(thread, end);
+    n.attachment.anchor = needleArcPoint(def, 0);
   }
   const int id = nextNeedle_++;
   needles_.emplace(id, n);

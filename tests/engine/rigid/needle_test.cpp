@@ -72,6 +72,14 @@ TEST(Needle, BadDefinitionsAreRejected) {
   World world(WorldDef{});
   EXPECT_EQ(world.checkNeedle(sh1(), -1), "");
   EXPECT_EQ(world.checkNeedle(sh1(), 0), "needle thread 0 does not exist (the world has 0 threads)");
+  ThreadDef td;
+  td.material = test::vicryl30();
+  td.segments = 4;
+  world.createThread(td);
+  world.addNeedle(sh1(), 0, ThreadEnd::Last);
+  EXPECT_EQ(world.checkNeedle(sh1(), 0, ThreadEnd::First), "");
+  EXPECT_EQ(world.checkNeedle(sh1(), 0, ThreadEnd::Last), "thread 0's last end is already swaged to needle 0");
+  EXPECT_EQ(world.checkNeedle(sh1(), 1), "needle thread 1 does not exist (the world has 1 threads)");
   NeedleDef bad = sh1();
   bad.arcRadius = -1;
   EXPECT_EQ(world.checkNeedle(bad, -1), "needle arc radius must be positive");
@@ -111,6 +119,28 @@ TEST(Needle, CapsuleChainFollowsTheArc) {
   std::printf("needle: %d capsules, arc within %.3e m of their axes (wire radius %.1e m)\n", n, worst, d.wireRadius);
   EXPECT_LE(worst, d.chordTolerance * d.wireRadius * (1 + 1e-9));
   EXPECT_NEAR(needleYieldMoment(d), 1.6e9 * kPi * std::pow(0.4e-3, 3) / 32, 1e-15);
+}
+
+// Each capsule's velocity is its rigid motion over the step: a surface point's velocityAt
+// equals its displacement over h to first order (the exact chord of a rotation by h w differs
+// by |w|^2 h |x - c| / 2; here 2 rad/s over 1 ms: under 1e-6 m/s on these capsules).
+TEST(Needle, CapsuleVelocitiesAreTheirRigidMotion) {
+  const NeedleDef d = sh1();
+  const Pose pose = upright();
+  const Real h = 1e-3;
+  Pose next = pose;
+  next.position += Vec3(1e-4, -2e-4, 3e-4);
+  next.rotation = Eigen::AngleAxis<Real>(2 * h, Vec3(1, 2, 3).normalized()).toRotationMatrix() * pose.rotation;
+  const std::vector<Shape> now = needleShapes(d, pose, next, h), then = needleShapes(d, next, next, 0);
+  for (std::size_t k = 0; k < now.size(); ++k) {
+    for (const Real z : {-1.0, 0.0, 1.0}) {
+      const Vec3 local(d.wireRadius, 0, z * now[k].halfLength);
+      const Vec3 a = now[k].pose.toWorld(local), b = then[k].pose.toWorld(local);
+      const Real arm = (a - now[k].pose.position).norm();
+      EXPECT_LT((now[k].velocityAt(a) - (b - a) / h).norm(), 0.5 * 4 * h * arm + 1e-12) << k;
+    }
+    EXPECT_EQ(then[k].velocity, Vec3::Zero());
+  }
 }
 
 // A pull out of the arc's plane at the swage, the needle held at the top: the moment
@@ -492,6 +522,46 @@ TEST(Needle, ReleasedNeedleRestsWhereItWasLetGo) {
   EXPECT_EQ(world.needle(needle).pose.position, rest.position);
   EXPECT_EQ(world.needle(needle).pose.rotation, rest.rotation);
   EXPECT_NEAR((rest.position - held.position).norm(), 0, 1e-12);
+}
+
+// The other driver closing on a held needle takes it over (Release by the first, Grasp by the
+// second) and carries it; removing that driver lets it rest (Release).
+TEST(Needle, SecondDriverTakesTheNeedleOver) {
+  WorldDef w;
+  w.gravity.setZero();
+  World world(w);
+  NeedleDef def = sh1();
+  def.pose = upright();
+  const int needle = world.addNeedle(def);
+  const int left = world.addInstrument(driverAcross(def, def.pose, 0.5 * kPi));
+  const int right = world.addInstrument(driverAcross(def, def.pose, kPi / 6));
+  closeOn(world, left, needle);
+  EXPECT_EQ(world.needle(needle).grasp.instrument, left);
+  InstrumentPose target = world.instrument(right).pose;
+  target.jaw = 0;
+  world.setInstrumentTarget(right, target);
+  std::vector<NeedleEvent> events;
+  for (int s = 0; s < 5; ++s) {
+    world.step();
+    events.insert(events.end(), world.needleEvents().begin(), world.needleEvents().end());
+  }
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].kind, NeedleEventKind::Release);
+  EXPECT_EQ(events[0].instrument, left);
+  EXPECT_EQ(events[1].kind, NeedleEventKind::Grasp);
+  EXPECT_EQ(events[1].instrument, right);
+  EXPECT_NEAR(world.needle(needle).grasp.angle, kPi / 6, 1e-9);
+  target.tip.z() += 1e-3;
+  world.setInstrumentTarget(right, target);
+  for (int s = 0; s < 5; ++s) world.step();
+  EXPECT_NEAR(world.needle(needle).pose.position.z(), 1e-3, 1e-12);
+  world.removeInstrument(right);
+  ASSERT_EQ(world.needleEvents().size(), 1u);
+  EXPECT_EQ(world.needleEvents()[0].kind, NeedleEventKind::Release);
+  EXPECT_FALSE(world.needle(needle).grasp.active());
+  const Vec3 rest = world.needle(needle).pose.position;
+  for (int s = 0; s < 5; ++s) world.step();
+  EXPECT_EQ(world.needle(needle).pose.position, rest);
 }
 
 // The state hash covers the needle's pose: equal worlds hash equal, a needle 1 um away does not,
