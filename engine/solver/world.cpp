@@ -306,8 +306,8 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
           problem_.W(rowsOf[k][rr], rowsOf[k][c]) += e.J.dot(dvResp[k][e.node].col(c));
   }
 
-  // Two instruments holding the same point give dependent rows: a compliance far below any
-  // physical one keeps the free block regular.
+  // Two instruments holding the same point (or one the swaged end) give dependent rows: a
+  // compliance far below any physical one keeps the free block regular.
   const int graspStart = R - 3 * static_cast<int>(graspRows_.size() + needleRows_.size());
   for (int i = graspStart; i < R; ++i) problem_.reg(i) = 1e-12 * problem_.W(i, i);
 

@@ -378,6 +378,14 @@ TEST(Needle, ThreadOnALiftedNeedleIsLifted) {
   EXPECT_LT(penetration, 0.1 * r);
   // Where it touches, the thread moves with the wire: 0.1 m/s up.
   EXPECT_NEAR(middle.v.z(), 0.1, 1e-3 * 0.1);
+  // Lifted steadily, the needle carries the thread's weight at the top of its arc: on the tip
+  // side of the grasp, with the horizontal lever arm R cos 30 deg.
+  const Real weight = td.material.linearDensity() * td.length * 9.81;
+  const Real arm = def.arcRadius * std::cos(kPi / 6);
+  std::printf("needle: contact force %.5e N (weight %.5e N), grasp moment %.5e N m (W R cos 30 = %.5e)\n",
+              n.contactForce, weight, n.graspMoment, weight * arm);
+  EXPECT_NEAR(n.contactForce, weight, 1e-3 * weight);
+  EXPECT_NEAR(n.graspMoment, weight * arm, 1e-3 * weight * arm);
 }
 
 // A needle swaged to the last point of a thread (placed by needlePoseAtSwage so that it continues
