@@ -329,6 +329,9 @@ TEST(Needle, ThreadRestsOnTheNeedle) {
   EXPECT_LT(penetration, 0.1 * r);
   EXPECT_NEAR(middle.x.z(), onTop, 0.1 * r);
   EXPECT_NEAR(middle.x.x(), 0, 0.1 * r);
+  // At rest on the wire, which carries the whole weight (the ends overhang by 1 cm and sag by
+  // q L^4 / 8 EI, under a micrometre).
+  EXPECT_NEAR(n.contactForce, weight, 1e-3 * weight);
   EXPECT_EQ(n.bendingMoment, 0);  // free: its support is not modelled
 }
 
