@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/collision/closest_point.h"
+#include "engine/collision/triangle_mesh.h"
 #include "engine/math/so3.h"
 
 namespace engine {
@@ -76,6 +78,37 @@ std::vector<Shape> needleShapes(const NeedleDef& def, const Pose& pose, const Po
     out.push_back(s);
   }
   return out;
+}
+
+Real needleClearance(const NeedleDef& def, const Pose& pose, const Shape& shape, Real reach) {
+  constexpr int kSamples = 4;  // per capsule: 0.18 mm apart on SH-1, under the wire radius
+  const int n = needleCapsuleCount(def);
+  Real best = std::numeric_limits<Real>::infinity();
+  std::vector<int> triangles;
+  for (int k = 0; k < n; ++k) {
+    const Real a0 = def.arcAngle * k / n, a1 = def.arcAngle * (k + 1) / n;
+    const Vec3 p0 = pose.toWorld(needleArcPoint(def, a0)), p1 = pose.toWorld(needleArcPoint(def, a1));
+    if (shape.type == ShapeType::Mesh) {
+      // The mesh's own tree, in its coordinates: triangles near this capsule only.
+      Aabb box;
+      box.grow(shape.pose.toLocal(p0));
+      box.grow(shape.pose.toLocal(p1));
+      box.inflate(def.wireRadius + reach);
+      shape.mesh->query(box, triangles);
+      if (triangles.empty()) continue;
+    }
+    for (int i = k == 0 ? 0 : 1; i <= kSamples; ++i) {
+      const Vec3 x = p0 + (p1 - p0) * (Real(i) / kSamples);
+      Real d = std::numeric_limits<Real>::infinity();
+      if (shape.type == ShapeType::Mesh) {
+        for (int t : triangles) d = std::min(d, shape.closestOnTriangle(t, x).distance);
+      } else {
+        d = shape.closest(x).distance;
+      }
+      best = std::min(best, d - def.wireRadius);
+    }
+  }
+  return best <= reach ? best : std::numeric_limits<Real>::infinity();
 }
 
 Real needleYieldMoment(const NeedleDef& def) {

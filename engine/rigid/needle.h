@@ -4,6 +4,7 @@
 // swaged to one end, held by a needle driver's jaws or resting where it was let go. Its bending
 // load at the grasp is tracked against the wire's elastic limit.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,13 @@ Real needleCapsuleAngle(const NeedleDef& def, int k);
 // The capsules at `pose`, moving rigidly to `next` in h (h = 0: at rest), each with its own
 // velocity and angular velocity so that a contact on it gets the surface point's velocity.
 std::vector<Shape> needleShapes(const NeedleDef& def, const Pose& pose, const Pose& next, Real h);
+
+// How near the wire's surface comes to a static shape: the least of (surface distance - wire
+// radius) over points a quarter capsule apart along the arc, negative when they overlap; +inf
+// when it is farther than `reach`. A mesh is a thin shell (its distance is never negative), so
+// an overlap shows only while the wire crosses it. Detected, not resolved: the engine has no
+// rigid-rigid contact.
+Real needleClearance(const NeedleDef& def, const Pose& pose, const Shape& shape, Real reach);
 
 // Elastic limit of the round wire in bending: M_y = sigma_y pi d^3 / 32 (outer fibre at yield,
 // section modulus pi d^3 / 32; e.g. Gere and Goodno, Mechanics of Materials, section 5.5) [N m].
@@ -130,6 +138,10 @@ struct NeedleState {
   Real loadFraction = 0;     ///< bendingMoment / needleYieldMoment: the renderer's cue [-]
   bool bent = false;         ///< it has passed the elastic limit at least once
   Real attachmentError = 0;  ///< distance of the attached thread point from the swage, end of step [m]
+  // The static shape (index into World::shapes()) the wire comes nearest to, within 1 mm, at
+  // the end of the last step, and that clearance (needleClearance; negative: overlapping) [m].
+  int sceneShape = -1;
+  Real sceneClearance = std::numeric_limits<Real>::infinity();
 };
 
 }  // namespace engine

@@ -2,6 +2,7 @@
 // holding them and rest where they were let go, with the thread swaged to one end through the
 // grasp's bilateral rows, and their bending load from the swage pull and the thread contacts.
 #include <algorithm>
+#include <limits>
 
 #include "engine/solver/world.h"
 
@@ -92,8 +93,16 @@ void World::collectNeedleLoads() {
 }
 
 void World::moveNeedles() {
+  // How near the scene the needle ends the (sub)step [m]: reported, not resolved.
+  constexpr Real kSceneReach = 1e-3;
   for (auto& [id, n] : needles_) {
     n.pose = needlePoseAfter(n, nextPose_);
+    n.sceneShape = -1;
+    n.sceneClearance = std::numeric_limits<Real>::infinity();
+    for (int i = 0; i < static_cast<int>(shapes_.size()); ++i) {
+      const Real c = needleClearance(n.def, n.pose, shapes_[i], kSceneReach);
+      if (c < n.sceneClearance) n.sceneShape = i, n.sceneClearance = c;
+    }
     const Grasp& g = n.attachment;
     n.attachmentError = 0;
     if (!g.active()) continue;

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 
+#include "engine/collision/triangle_mesh.h"
 #include "tests/engine/rigid/instrument_fixtures.h"
 
 namespace engine {
@@ -495,6 +498,57 @@ TEST(Needle, BrokenThreadDetachesOrStaysOnTheSwage) {
     ASSERT_TRUE(g.active());
     EXPECT_EQ(g.thread, breaks[0].newThread);
     EXPECT_EQ(g.segment, 9 - breaks[0].segment - 1);
+  }
+}
+
+// The scene clearance of a held upright needle (its lowest points, swage and tip, at z = 0)
+// over a floor 1 mm below: a plane gives 1 mm - r exactly; lowered 1.5 mm it overlaps by
+// 0.7 mm. A one-triangle mesh floor is a shell: 0.8 mm above it, and once the wire crosses it the
+// clearance is negative (the sample nearest the crossing is within half a sample spacing of it).
+TEST(Needle, SceneClearanceIsReported) {
+  for (const bool mesh : {false, true}) {
+    WorldDef w;
+    w.gravity.setZero();
+    World world(w);
+    Shape floor;
+    if (mesh) {
+      floor.type = ShapeType::Mesh;
+      floor.mesh = std::make_shared<TriangleMesh>(
+          std::vector<Vec3>{Vec3(-0.05, -0.05, 0), Vec3(0.05, -0.05, 0), Vec3(0, 0.05, 0)},
+          std::vector<std::array<int, 3>>{{0, 1, 2}});
+    } else {
+      floor.type = ShapeType::Plane;
+    }
+    floor.pose.position = Vec3(0, 0, -1e-3);
+    world.addShape(floor);
+    NeedleDef def = sh1();
+    def.pose = upright();
+    def.pose.position.z() += 2e-3;  // 1.8 mm clear: beyond the 1 mm reach
+    const int needle = world.addNeedle(def);
+    const int driver = world.addInstrument(driverAcross(def, def.pose, 0.5 * kPi));
+    closeOn(world, driver, needle);
+    EXPECT_EQ(world.needle(needle).sceneShape, -1);
+    EXPECT_EQ(world.needle(needle).sceneClearance, std::numeric_limits<Real>::infinity());
+    InstrumentPose target = world.instrument(driver).pose;
+    target.tip.z() -= 2e-3;
+    world.setInstrumentTarget(driver, target);
+    for (int s = 0; s < 10; ++s) world.step();
+    const Real above = world.needle(needle).sceneClearance;
+    EXPECT_EQ(world.needle(needle).sceneShape, 0);
+    EXPECT_NEAR(above, 1e-3 - def.wireRadius, 1e-12);
+    target.tip.z() -= 1.5e-3;
+    world.setInstrumentTarget(driver, target);
+    for (int s = 0; s < 10; ++s) world.step();
+    const Real through = world.needle(needle).sceneClearance;
+    std::printf("needle: %s floor, clearance %.4e m above it, %.4e m lowered through it\n", mesh ? "mesh" : "plane",
+                above, through);
+    if (mesh) {
+      const Real spacing = def.arcRadius * def.arcAngle / needleCapsuleCount(def) / 4;
+      EXPECT_LT(through, -def.wireRadius + 0.5 * spacing);
+      EXPECT_GE(through, -def.wireRadius);
+    } else {
+      EXPECT_NEAR(through, -0.5e-3 - def.wireRadius, 1e-12);
+    }
   }
 }
 
