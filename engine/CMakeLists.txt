@@ -15,6 +15,7 @@ add_library(suturesim_engine
   collision/shape.cpp
   collision/triangle_mesh.cpp
   rigid/instrument.cpp
+  rigid/instrument_collision.cpp
   xpbd/cosserat_rod.cpp
   topology/writhe.cpp
   topology/knot_diagram.cpp
