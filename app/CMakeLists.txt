@@ -14,6 +14,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(suturesim_render
   render/color_cues.cpp
   render/snapshot.cpp
+  render/shape_color.cpp
   render/tube.cpp
   render/shape_mesh.cpp
   render/camera.cpp

@@ -38,16 +38,20 @@ void unknownKey(const std::string& path, const YAML::Node& key, const std::strin
   throw CueError{where(path, key) + "unknown key '" + key.as<std::string>() + "' in " + section};
 }
 
+bool readBool(const std::string& path, const YAML::Node& node, const std::string& key) {
+  try {
+    return node.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw CueError{where(path, node) + "'" + key + "' must be true or false"};
+  }
+}
+
 void readTension(const std::string& path, const YAML::Node& node, TensionCue& t) {
   if (!node.IsMap()) throw CueError{where(path, node) + "'tension' must be a map"};
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     if (key == "enabled") {
-      try {
-        t.enabled = kv.second.as<bool>();
-      } catch (const YAML::Exception&) {
-        throw CueError{where(path, kv.second) + "'enabled' must be true or false"};
-      }
+      t.enabled = readBool(path, kv.second, key);
     } else if (key == "warning_fraction") {
       double f = -1;
       try {
@@ -67,7 +71,51 @@ void readTension(const std::string& path, const YAML::Node& node, TensionCue& t)
   }
 }
 
+// A load cue's section; `fullKey` names its full-load field, empty where it is fixed (the
+// needle's breakage, a load fraction of 1).
+void readLoadCue(const std::string& path, const YAML::Node& node, const std::string& section,
+                 const std::string& fullKey, LoadCue& cue) {
+  if (!node.IsMap()) throw CueError{where(path, node) + "'" + section + "' must be a map"};
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "enabled") {
+      cue.enabled = readBool(path, kv.second, key);
+    } else if (key == "onset_fraction") {
+      double f = -1;
+      try {
+        f = kv.second.as<double>();
+      } catch (const YAML::Exception&) {
+      }
+      if (!(f >= 0 && f < 1)) throw CueError{where(path, kv.second) + "'onset_fraction' must be a number in [0, 1)"};
+      cue.onsetFraction = f;
+    } else if (!fullKey.empty() && key == fullKey) {
+      double f = -1;
+      try {
+        f = kv.second.as<double>();
+      } catch (const YAML::Exception&) {
+      }
+      if (!(f > 0 && std::isfinite(f)))
+        throw CueError{where(path, kv.second) + "'" + fullKey + "' must be a positive number of newtons"};
+      cue.fullLoad = f;
+    } else if (key == "colour") {
+      cue.color = readRgb(path, kv.second, key);
+    } else {
+      unknownKey(path, kv.first, "'" + section + "'");
+    }
+  }
+}
+
 }  // namespace
+
+Rgb loadColor(const LoadCue& cue, const Rgb& own, double load) {
+  if (!cue.enabled || !(cue.fullLoad > 0)) return own;
+  const double onset = cue.onsetFraction * cue.fullLoad;
+  if (!(load > onset)) return own;
+  const double s = std::clamp((load - onset) / (cue.fullLoad - onset), 0.0, 1.0);
+  Rgb c{};
+  for (int i = 0; i < 3; ++i) c[i] = static_cast<float>((1 - s) * own[i] + s * cue.color[i]);
+  return c;
+}
 
 const Rgb& ColorCues::threadColor(const std::string& material) const {
   const auto it = threadColors.find(material);
@@ -103,6 +151,12 @@ ColorCuesLoad loadColorCues(const std::string& path) {
       const YAML::Node& v = kv.second;
       if (key == "tension") {
         readTension(path, v, cues.tension);
+      } else if (key == "instrument_force") {
+        readLoadCue(path, v, key, "full_force", cues.instrumentForce);
+      } else if (key == "obstacle_force") {
+        readLoadCue(path, v, key, "full_force", cues.obstacleForce);
+      } else if (key == "needle_load") {
+        readLoadCue(path, v, key, "", cues.needleLoad);
       } else if (key == "thread_colours") {
         if (!v.IsMap()) throw CueError{where(path, v) + "'thread_colours' must map material names to colours"};
         for (const auto& m : v) {
@@ -114,6 +168,12 @@ ColorCuesLoad loadColorCues(const std::string& path) {
         }
       } else if (key == "shape_colour") {
         cues.shapeColor = readRgb(path, v, key);
+      } else if (key == "instrument_colour") {
+        cues.instrumentColor = readRgb(path, v, key);
+      } else if (key == "shaft_colour") {
+        cues.shaftColor = readRgb(path, v, key);
+      } else if (key == "needle_colour") {
+        cues.needleColor = readRgb(path, v, key);
       } else if (key == "floor_colour") {
         cues.floorColor = readRgb(path, v, key);
       } else if (key == "background_top") {

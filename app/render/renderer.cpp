@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "app/render/shape_color.h"
 #include "app/render/shape_mesh.h"
 
 namespace app {
@@ -41,6 +42,28 @@ void setVec3(const ShaderProgram& p, const char* name, const Vec3f& v) { glUnifo
 void setRgb(const ShaderProgram& p, const char* name, const Rgb& c) { glUniform3f(p.location(name), c[0], c[1], c[2]); }
 
 Vec3f toF(const engine::Vec3& v) { return v.cast<float>(); }
+
+// Instruments and needles move every step; obstacles stay where they are.
+bool moving(const WorldSnapshot& s, std::size_t i) {
+  const ShapeCueState* cue = i < s.shapeCues.size() ? &s.shapeCues[i] : nullptr;
+  return cue && (cue->role != ShapeRole::Obstacle || cue->loadFraction);
+}
+
+bool sameShape(const engine::Shape& a, const engine::Shape& b) {
+  return a.type == b.type && a.pose.position == b.pose.position && a.pose.rotation == b.pose.rotation &&
+         a.radius == b.radius && a.halfLength == b.halfLength && a.ringRadius == b.ringRadius && a.mesh == b.mesh;
+}
+
+// Appends shape i's surface to `into` and records its index range.
+void appendShape(const engine::Shape& shape, int i, double planeExtent, const engine::Vec3& centre, MeshData& into,
+                 std::vector<std::pair<int, std::pair<std::size_t, std::size_t>>>& ranges) {
+  const MeshData m = shapeMesh(shape, planeExtent, centre);
+  const auto base = static_cast<std::uint32_t>(into.vertices.size());
+  const std::size_t first = into.indices.size();
+  into.vertices.insert(into.vertices.end(), m.vertices.begin(), m.vertices.end());
+  for (std::uint32_t k : m.indices) into.indices.push_back(base + k);
+  ranges.push_back({i, {first, m.indices.size()}});
+}
 
 }  // namespace
 
@@ -109,7 +132,7 @@ std::unique_ptr<Renderer> Renderer::create(const std::string& shaderDir, std::st
 }
 
 Renderer::~Renderer() {
-  for (GpuMesh* m : {&tubes_, &shapes_, &floorMesh_, &marker_}) release(*m);
+  for (GpuMesh* m : {&tubes_, &shapes_, &movingShapes_, &floorMesh_, &marker_}) release(*m);
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
   if (shadowFbo_) glDeleteFramebuffers(1, &shadowFbo_);
   if (shadowTex_) glDeleteTextures(1, &shadowTex_);
@@ -167,23 +190,38 @@ void Renderer::setLightUniforms(const ShaderProgram& p, const Vec3f& eye, const 
   glUniform1i(p.location("uShadows"), shadows ? 1 : 0);
 }
 
+void Renderer::drawShapes(const GpuMesh& mesh, const std::vector<ShapeRange>& ranges, bool shadowPass) {
+  if (mesh.count == 0) return;
+  glBindVertexArray(mesh.vao);
+  if (shadowPass) {
+    glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
+    return;
+  }
+  const ShaderProgram& p = mesh_;
+  for (const ShapeRange& r : ranges) {
+    if (r.count == 0) continue;
+    setRgb(p, "uColor", shapeColors_[r.shape]);
+    // Instruments and needles are polished steel; obstacles a satin plastic.
+    const bool metal = shapeMetal_[r.shape] != 0;
+    glUniform1f(p.location("uSpecular"), metal ? 0.7f : 0.35f);
+    glUniform1f(p.location("uShininess"), metal ? 64.0f : 48.0f);
+    glDrawElements(GL_TRIANGLES, r.count, GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(static_cast<std::uintptr_t>(r.first) * sizeof(std::uint32_t)));
+  }
+}
+
 void Renderer::drawScene(bool shadowPass, const Mat4f& viewProj, const Vec3f& eye, float minRadiusPerDistance,
                          const RenderOptions& options) {
   const Mat4f identity = Mat4f::Identity();
-  // Shapes.
-  if (shapes_.count > 0) {
+  // Shapes, each in its cue's colour.
+  {
     const ShaderProgram& p = shadowPass ? meshDepth_ : mesh_;
     p.use();
     setMat4(p, "uViewProj", viewProj);
     setMat4(p, "uModel", identity);
-    if (!shadowPass) {
-      setRgb(p, "uColor", cues_.shapeColor);
-      glUniform1f(p.location("uSpecular"), 0.35f);
-      glUniform1f(p.location("uShininess"), 48.0f);
-      glUniform1f(p.location("uAlpha"), 1.0f);
-    }
-    glBindVertexArray(shapes_.vao);
-    glDrawElements(GL_TRIANGLES, shapes_.count, GL_UNSIGNED_INT, nullptr);
+    if (!shadowPass) glUniform1f(p.location("uAlpha"), 1.0f);
+    drawShapes(shapes_, staticRanges_, shadowPass);
+    drawShapes(movingShapes_, movingRanges_, shadowPass);
   }
   // Threads.
   if (tubes_.count > 0) {
@@ -242,17 +280,31 @@ void Renderer::render(const WorldSnapshot& snapshot, const Bounds& bounds, const
   const Vec3f lo = toF(bounds.lo), hi = toF(bounds.hi);
   const Vec3f centre = 0.5f * (lo + hi);
   const float size = std::max((hi - lo).norm(), 1e-2f);
-  if (shapeCount_ != snapshot.shapes.size() || !haveFloor_ || (floorBounds_.lo - bounds.lo).norm() > 0 ||
+  // Static shapes (and the floor) when they or the framing change; moving ones every frame.
+  std::vector<engine::Shape> statics;
+  for (std::size_t i = 0; i < snapshot.shapes.size(); ++i)
+    if (!moving(snapshot, i)) statics.push_back(snapshot.shapes[i]);
+  const bool staticsChanged =
+      statics.size() != staticShapes_.size() ||
+      !std::equal(statics.begin(), statics.end(), staticShapes_.begin(), sameShape);
+  using Ranges = std::vector<std::pair<int, std::pair<std::size_t, std::size_t>>>;
+  auto toRanges = [](const Ranges& in) {
+    std::vector<ShapeRange> out;
+    for (const auto& [i, r] : in) out.push_back({i, static_cast<GLsizei>(r.first), static_cast<GLsizei>(r.second)});
+    return out;
+  };
+  if (staticsChanged || !haveFloor_ || (floorBounds_.lo - bounds.lo).norm() > 0 ||
       (floorBounds_.hi - bounds.hi).norm() > 0) {
     MeshData all, floor;
+    Ranges ranges, floorRanges;
     bool scenePlane = false;
-    for (const engine::Shape& s : snapshot.shapes) {
-      MeshData m = shapeMesh(s, 3.0 * size, centre.cast<double>());
-      MeshData& into = s.type == engine::ShapeType::Plane ? floor : all;
-      scenePlane |= s.type == engine::ShapeType::Plane;
-      const auto base = static_cast<std::uint32_t>(into.vertices.size());
-      into.vertices.insert(into.vertices.end(), m.vertices.begin(), m.vertices.end());
-      for (std::uint32_t i : m.indices) into.indices.push_back(base + i);
+    for (std::size_t i = 0; i < snapshot.shapes.size(); ++i) {
+      const engine::Shape& s = snapshot.shapes[i];
+      if (moving(snapshot, i)) continue;
+      const bool plane = s.type == engine::ShapeType::Plane;
+      scenePlane |= plane;
+      appendShape(s, static_cast<int>(i), 3.0 * size, centre.cast<double>(), plane ? floor : all,
+                  plane ? floorRanges : ranges);
     }
     if (!scenePlane) {
       // No floor in the scene: a drape a little below everything.
@@ -263,9 +315,24 @@ void Renderer::render(const WorldSnapshot& snapshot, const Bounds& bounds, const
     }
     upload(shapes_, all.vertices.data(), all.vertices.size() * sizeof(MeshVertex), all.indices, false);
     upload(floorMesh_, floor.vertices.data(), floor.vertices.size() * sizeof(MeshVertex), floor.indices, false);
-    shapeCount_ = snapshot.shapes.size();
+    staticRanges_ = toRanges(ranges);
+    staticShapes_ = std::move(statics);
     floorBounds_ = bounds;
     haveFloor_ = true;
+  }
+  {
+    MeshData all;
+    Ranges ranges;
+    for (std::size_t i = 0; i < snapshot.shapes.size(); ++i)
+      if (moving(snapshot, i)) appendShape(snapshot.shapes[i], static_cast<int>(i), 3.0 * size, centre.cast<double>(), all, ranges);
+    upload(movingShapes_, all.vertices.data(), all.vertices.size() * sizeof(MeshVertex), all.indices, false);
+    movingRanges_ = toRanges(ranges);
+  }
+  shapeColors_.assign(snapshot.shapes.size(), cues_.shapeColor);
+  shapeMetal_.assign(snapshot.shapes.size(), 0);
+  for (std::size_t i = 0; i < snapshot.shapes.size() && i < snapshot.shapeCues.size(); ++i) {
+    shapeColors_[i] = shapeCueColor(cues_, snapshot.shapeCues[i]);
+    shapeMetal_[i] = moving(snapshot, i) ? 1 : 0;
   }
 
   const Mat4f viewProj = camera.projection(aspect) * camera.view();

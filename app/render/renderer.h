@@ -59,6 +59,12 @@ class Renderer {
   void upload(GpuMesh& mesh, const void* vertices, std::size_t vertexBytes, const std::vector<std::uint32_t>& indices,
               bool tube);
   void release(GpuMesh& mesh);
+  // A shape's triangles in a shape mesh, for its own colour.
+  struct ShapeRange {
+    int shape = 0;  // index in the snapshot
+    GLsizei first = 0, count = 0;
+  };
+  void drawShapes(const GpuMesh& mesh, const std::vector<ShapeRange>& ranges, bool shadowPass);
   void drawScene(bool shadowPass, const Mat4f& viewProj, const Vec3f& eye, float minRadiusPerDistance,
                  const RenderOptions& options);
   void setLightUniforms(const ShaderProgram& p, const Vec3f& eye, const Mat4f& lightViewProj, bool shadows);
@@ -66,8 +72,12 @@ class Renderer {
   ColorCues cues_;
   ShaderProgram background_, mesh_, tube_, floor_, meshDepth_, tubeDepth_;
   GLuint emptyVao_ = 0;
-  GpuMesh tubes_, shapes_, floorMesh_, marker_;
-  std::size_t shapeCount_ = static_cast<std::size_t>(-1);
+  GpuMesh tubes_, shapes_, movingShapes_, floorMesh_, marker_;
+  // Static shapes are uploaded when they change; instruments and needles every frame.
+  std::vector<engine::Shape> staticShapes_;
+  std::vector<ShapeRange> staticRanges_, movingRanges_;
+  std::vector<Rgb> shapeColors_;  // this frame's, per snapshot shape
+  std::vector<char> shapeMetal_;  // per snapshot shape: an instrument or needle
   GLuint shadowFbo_ = 0, shadowTex_ = 0, gridTex_ = 0;
   int shadowSize_ = 2048;
   std::vector<TubeVertex> tubeVertices_;

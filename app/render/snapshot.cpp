@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <span>
 
 #include "engine/solver/world.h"
 
@@ -36,12 +37,47 @@ double WorldSnapshot::ruptureOfMaxTension() const {
   return rupture;
 }
 
-WorldSnapshot takeSnapshot(const engine::World& world) {
+namespace {
+
+// The shape roles and forces: each instrument's capsules (shaft, then the two jaws) against the
+// static shapes (Jourdes 2022, section 4.3.2), their penalty forces summed per instrument and per
+// obstacle.
+void fillShapeCues(const engine::World& world, const engine::ObstacleContactSettings& settings, WorldSnapshot& s) {
+  const int count = static_cast<int>(s.shapes.size());
+  const int statics = static_cast<int>(world.shapes().size());
+  s.shapeCues.assign(count, ShapeCueState{});
+  const std::span<const engine::Shape> obstacles(s.shapes.data(), statics);
+  for (int first = statics; first + engine::kInstrumentShapes <= count; first += engine::kInstrumentShapes) {
+    const int id = world.shapeOwner(first);
+    InstrumentView v;
+    v.id = id;
+    v.threadForce = world.instrument(id).contactForce;
+    const std::span<const engine::Shape> capsules(s.shapes.data() + first, engine::kInstrumentShapes);
+    for (engine::ObstacleContact c : engine::instrumentObstacleContacts(capsules, obstacles, settings)) {
+      c.capsule += first;
+      v.obstacleForce += c.force;
+      s.shapeCues[c.shape].force += c.force;
+      s.obstacleContacts.push_back(c);
+    }
+    for (int k = 0; k < engine::kInstrumentShapes; ++k) {
+      ShapeCueState& cue = s.shapeCues[first + k];
+      cue.role = k == 0 ? ShapeRole::InstrumentShaft : ShapeRole::InstrumentJaw;
+      cue.instrument = id;
+      cue.force = v.force();
+    }
+    s.instruments.push_back(v);
+  }
+}
+
+}  // namespace
+
+WorldSnapshot takeSnapshot(const engine::World& world, const engine::ObstacleContactSettings& obstacles) {
   WorldSnapshot s;
   s.time = world.time();
   s.steps = world.stepCount();
   s.gravity = world.def().gravity;
   s.shapes = world.collisionShapes();  // the static shapes, then the instruments' capsules
+  fillShapeCues(world, obstacles, s);
   s.threads.reserve(world.threads().size());
   for (const engine::Thread& thread : world.threads()) {
     ThreadView v;

@@ -173,7 +173,8 @@ bool contactWith(const Shape& capsule, const Shape& shape, const ObstacleContact
       }
       if (near.empty()) return false;
       triangles.swap(near);
-      if (!(signedMeshPoint(shape, triangles, axis.at(t)).surface.distance > 0))
+      // Within 1 nm the axis crosses the surface (the sign there is rounding).
+      if (!(closest > 1e-9) || !(signedMeshPoint(shape, triangles, axis.at(t)).surface.distance > 0))
         t = minimiseOnAxis([&](Real s) { return signedMeshPoint(shape, triangles, axis.at(s)).surface.distance; },
                            kMeshSamples, {t});
       const MeshPoint m = signedMeshPoint(shape, triangles, axis.at(t));

@@ -13,10 +13,12 @@
 namespace engine {
 
 // Penalty model of the obstacle's surface: a capsule overlapping it by `depth` is pushed with
-// stiffness * depth. The stiffness is an assumption, not a measured property of any dome: 1 N
-// per millimetre of overlap, the order of silicone skin indented by a millimetre-sized tip.
+// stiffness * depth. The stiffness is an assumption for the cue, not a measured property of any
+// dome: 2 N per millimetre of overlap, so that an FRS exercise's warnings (2 N on the dome, 5 N
+// on an instrument) come at 0.5 mm and 1.25 mm into the skin with both jaws, a visible overlap
+// for a 1 mm jaw radius.
 struct ObstacleContactSettings {
-  Real stiffness = 1000;     ///< penalty stiffness of the obstacle surface [N/m]
+  Real stiffness = 2000;     ///< penalty stiffness of the obstacle surface [N/m]
   Real margin = 0;           ///< also report capsules this close to touching (depth > -margin) [m]
   Real meshSearch = 5e-3;    ///< a mesh is searched this far beyond the capsule's radius: a capsule
                              ///< axis deeper than this inside a closed mesh is not seen [m]
