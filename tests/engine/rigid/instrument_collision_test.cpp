@@ -42,7 +42,7 @@ void expectVecNear(const Vec3& a, const Vec3& b, Real tol) {
 }
 
 // A plane at z = 1 mm; a 4 mm capsule tilted 30 degrees, its low end at z = 0: the axis is 1 mm
-// under the plane there, so it overlaps by 4 + 1 = 5 mm, and the penalty is 1000 N/m * 5 mm.
+// under the plane there, so it overlaps by 4 + 1 = 5 mm, and the penalty is 2000 N/m * 5 mm.
 TEST(InstrumentCollision, CapsuleAgainstPlane) {
   Shape plane;
   plane.type = ShapeType::Plane;
@@ -51,7 +51,7 @@ TEST(InstrumentCollision, CapsuleAgainstPlane) {
   const auto c = contacts(capsule(low, high, 4e-3), plane);
   ASSERT_EQ(c.size(), 1u);
   EXPECT_NEAR(c[0].depth, 5e-3, kTol);
-  EXPECT_NEAR(c[0].force, 5.0, 1e3 * kTol);
+  EXPECT_NEAR(c[0].force, 10.0, 2e3 * kTol);
   expectVecNear(c[0].axisPoint, low, kTol);
   expectVecNear(c[0].point, Vec3(0.01, 0.02, 1e-3), kTol);
   expectVecNear(c[0].normal, Vec3::UnitZ(), 1e-12);
@@ -211,7 +211,7 @@ TEST(InstrumentCollision, MarginIndicesAndTotalForce) {
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].capsule, 1);
   EXPECT_EQ(c[0].shape, 0);
-  EXPECT_NEAR(c[0].force, 0.5, 1e-9);
+  EXPECT_NEAR(c[0].force, 1.0, 1e-9);  // 2000 N/m * 0.5 mm
   ObstacleContactSettings s;
   s.margin = 1e-3;
   s.stiffness = 400;
@@ -225,7 +225,8 @@ TEST(InstrumentCollision, MarginIndicesAndTotalForce) {
 }
 
 // A needle driver pointing straight down with its tip 0.5 mm into a plane: each jaw's axis ends a
-// jaw radius (1 mm) behind the tip, so both jaws overlap by 0.5 mm: 2 x 0.5 N; the shaft is clear.
+// jaw radius (1 mm) behind the tip, so both jaws overlap by 0.5 mm: 2 x 2000 N/m x 0.5 mm; the
+// shaft is clear.
 TEST(InstrumentCollision, DriverJawsPressedIntoAPlane) {
   InstrumentDef def;
   InstrumentPose pose;
@@ -240,7 +241,7 @@ TEST(InstrumentCollision, DriverJawsPressedIntoAPlane) {
   EXPECT_EQ(c[0].capsule, 1);
   EXPECT_EQ(c[1].capsule, 2);
   for (const ObstacleContact& k : c) EXPECT_NEAR(k.depth, 0.5e-3, 1e-12);
-  EXPECT_NEAR(totalObstacleForce(c), 1.0, 1e-9);
+  EXPECT_NEAR(totalObstacleForce(c), 2.0, 1e-9);
 }
 
 // The FRS dome mesh (a 90 mm hemispherical shell, 3 mm wall, outward-wound): a driver pointing
@@ -267,9 +268,25 @@ TEST(InstrumentCollision, DriverPressedIntoTheDomeMesh) {
         EXPECT_NEAR(k.depth, into, 0.1e-3) << angle << " " << into;
         EXPECT_GT(k.normal.dot(outward), 0.99);
       }
-      EXPECT_NEAR(totalObstacleForce(c), 2 * 1000 * into, 2 * 1000 * 0.1e-3);
+      EXPECT_NEAR(totalObstacleForce(c), 2 * 2000 * into, 2 * 2000 * 0.1e-3);
     }
   }
+}
+
+// A 1 mm capsule right through the dome's 3 mm wall along its normal, 30 degrees off the pole,
+// from 1 mm inside the cavity to 5 mm above the skin: its deepest axis point is mid-wall, 1.5 mm
+// from both surfaces, so the overlap is 2.5 mm (facets within their 0.1 mm sagitta).
+TEST(InstrumentCollision, CapsuleThroughTheDomeWall) {
+  std::string error;
+  Shape dome;
+  dome.type = ShapeType::Mesh;
+  dome.mesh = loadTriangleMesh("assets/meshes/frs-dome/dome.obj", 1.0, error);
+  ASSERT_TRUE(dome.mesh) << error;
+  const Vec3 n(std::sin(kPi / 6), 0, std::cos(kPi / 6));
+  const auto c = contacts(capsule(0.086 * n, 0.095 * n, 1e-3), dome);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].depth, 2.5e-3, 0.1e-3);
+  EXPECT_NEAR(c[0].axisPoint.dot(n), 0.0885, 0.1e-3);
 }
 
 }  // namespace
