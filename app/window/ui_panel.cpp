@@ -83,6 +83,14 @@ PanelActions drawPanel(const WorldSnapshot& snapshot, PanelState& s) {
     ImGui::ColorButton("##rupt", toImGui(s.cues->tension.ruptureColor), 0, ImVec2(14, 14));
     ImGui::SameLine();
     ImGui::TextDisabled("rupture");
+    // Force on rigid parts (Jourdes 2022, section 4.3.2).
+    ImGui::Checkbox("instrument force", &s.cues->instrumentForce.enabled);
+    float full = static_cast<float>(s.cues->instrumentForce.fullLoad);
+    if (ImGui::SliderFloat("orange at", &full, 0.5f, 20.0f, "%.1f N")) s.cues->instrumentForce.fullLoad = full;
+    ImGui::Checkbox("dome / eyelet force", &s.cues->obstacleForce.enabled);
+    full = static_cast<float>(s.cues->obstacleForce.fullLoad);
+    if (ImGui::SliderFloat("pink at", &full, 0.5f, 20.0f, "%.1f N")) s.cues->obstacleForce.fullLoad = full;
+    ImGui::Checkbox("needle load", &s.cues->needleLoad.enabled);
     ImGui::Checkbox("shadows", &s.render->shadows);
   }
 
@@ -104,6 +112,12 @@ PanelActions drawPanel(const WorldSnapshot& snapshot, PanelState& s) {
       const bool sel = static_cast<int>(s.selected) == h;
       ImGui::TextColored(toImGui(h == 0 ? s.cues->leftTargetColor : s.cues->rightTargetColor), "%s %s%s",
                          sel ? ">" : " ", h == 0 ? "left" : "right", s.holding[h] ? "  holding the thread" : "");
+    }
+    // Each instrument's contact force, in its tip's cue colour.
+    for (const InstrumentView& v : snapshot.instruments) {
+      const Rgb c = loadColor(s.cues->instrumentForce, s.cues->instrumentColor, v.force());
+      ImGui::TextColored(toImGui(c), "instrument %d: %.2f N (thread %.2f, obstacles %.2f)", v.id, v.force(),
+                         v.threadForce, v.obstacleForce);
     }
     if (s.clutch) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "clutch");
     float scale = static_cast<float>(s.motion->consoleScale);

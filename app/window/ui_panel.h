@@ -1,6 +1,7 @@
 #pragma once
-// The trainer's Dear ImGui panel: session controls, colour cues, the material, solver
-// statistics and the live tension gauge. Draws with ImGui; returns what the user asked for.
+// The trainer's Dear ImGui panel: session controls, colour cues (tension, instrument and
+// obstacle force, needle load), the material, solver statistics, the live tension gauge and the
+// instruments' contact forces. Draws with ImGui; returns what the user asked for.
 
 #include <array>
 #include <string>
