@@ -20,8 +20,9 @@ namespace engine {
 struct ObstacleContactSettings {
   Real stiffness = 2000;     ///< penalty stiffness of the obstacle surface [N/m]
   Real margin = 0;           ///< also report capsules this close to touching (depth > -margin) [m]
-  Real meshSearch = 5e-3;    ///< a mesh is searched this far beyond the capsule's radius: a capsule
-                             ///< axis deeper than this inside a closed mesh is not seen [m]
+  // A mesh is searched this far beyond the capsule's radius: an axis deeper than this inside a
+  // closed mesh is not seen. The FRS dome's wall is 3 mm thick: no point is 1.5 mm inside it.
+  Real meshSearch = 2e-3;  ///< [m]
 };
 
 struct ObstacleContact {
