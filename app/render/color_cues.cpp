@@ -117,6 +117,14 @@ Rgb loadColor(const LoadCue& cue, const Rgb& own, double load) {
   return c;
 }
 
+ColorCues withExerciseWarnings(ColorCues cues, double tensionWarning, double instrumentForceWarning,
+                               double domeForceWarning) {
+  cues.tension.warningFraction = tensionWarning;
+  cues.instrumentForce.fullLoad = instrumentForceWarning;
+  cues.obstacleForce.fullLoad = domeForceWarning;
+  return cues;
+}
+
 const Rgb& ColorCues::threadColor(const std::string& material) const {
   const auto it = threadColors.find(material);
   return it == threadColors.end() ? defaultThread : it->second;

@@ -65,6 +65,12 @@ Rgb tensionColor(const TensionCue& cue, const Rgb& own, double tension, double r
 // The colour of a part of colour `own` under `load` (Jourdes 2022, section 4.3.2).
 Rgb loadColor(const LoadCue& cue, const Rgb& own, double load);
 
+// An exercise's `cues` block on top of `cues`: the tension warning fraction (tension_warning)
+// and the forces where the jaws turn orange (instrument_force_warning [N]) and the dome and
+// eyelets pink (dome_force_warning [N]). Onsets, colours and switches stay as they are.
+ColorCues withExerciseWarnings(ColorCues cues, double tensionWarning, double instrumentForceWarning,
+                               double domeForceWarning);
+
 struct ColorCuesLoad {
   std::optional<ColorCues> cues;
   std::string error;  ///< "file:line:column: message" when cues is empty

@@ -66,6 +66,23 @@ TEST(load_color, OnsetZeroTintsFromTheFirstTouch) {
   EXPECT_EQ(loadColor(cue, blue, 2.0), blue);
 }
 
+// The FRS exercise's block (tension_warning 0.5, instrument_force_warning 5, dome_force_warning 2)
+// with other numbers: the jaws are orange in full at 8 N, steel up to 4 N (onset 0.5 kept); the
+// dome pink at 3 N; the thread yellow from 0.6 of rupture.
+TEST(exercise_warnings, SetTheThresholdsAndKeepTheRest) {
+  ColorCues base;
+  base.obstacleForce.enabled = false;
+  const ColorCues c = withExerciseWarnings(base, 0.6, 8.0, 3.0);
+  EXPECT_DOUBLE_EQ(c.tension.warningFraction, 0.6);
+  EXPECT_DOUBLE_EQ(c.instrumentForce.fullLoad, 8.0);
+  EXPECT_DOUBLE_EQ(c.instrumentForce.onsetFraction, 0.5);
+  EXPECT_DOUBLE_EQ(c.obstacleForce.fullLoad, 3.0);
+  EXPECT_FALSE(c.obstacleForce.enabled);
+  EXPECT_EQ(loadColor(c.instrumentForce, c.instrumentColor, 4.0), c.instrumentColor);
+  EXPECT_EQ(loadColor(c.instrumentForce, c.instrumentColor, 8.0), c.instrumentForce.color);
+  EXPECT_EQ(tensionColor(c.tension, kViolet, 0.6 * 17.4, 17.4), c.tension.warningColor);
+}
+
 class cue_file : public testing::Test {
  protected:
   std::string write(const std::string& text) {
