@@ -159,8 +159,8 @@ bool contactWith(const Shape& capsule, const Shape& shape, const ObstacleContact
       // Each triangle's distance is convex along the axis, so its minimiser is exact, and the
       // closest of them is the axis' closest approach to the surface. Away from the surface the
       // axis lies on one side: outside, that is its deepest point; touching or inside, the
-      // deepest point is searched for on the signed distance.
-      // Triangles farther from the whole axis than the search distance are dropped.
+      // deepest point is searched for on the signed distance, over the triangles within the
+      // search distance of the axis.
       Real closest = std::numeric_limits<Real>::infinity();
       std::vector<int> near;
       for (int k : triangles) {
