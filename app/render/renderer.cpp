@@ -325,7 +325,8 @@ void Renderer::render(const WorldSnapshot& snapshot, const Bounds& bounds, const
     Ranges ranges;
     for (std::size_t i = 0; i < snapshot.shapes.size(); ++i)
       if (moving(snapshot, i)) appendShape(snapshot.shapes[i], static_cast<int>(i), 3.0 * size, centre.cast<double>(), all, ranges);
-    upload(movingShapes_, all.vertices.data(), all.vertices.size() * sizeof(MeshVertex), all.indices, false);
+    if (!all.indices.empty() || movingShapes_.count > 0)
+      upload(movingShapes_, all.vertices.data(), all.vertices.size() * sizeof(MeshVertex), all.indices, false);
     movingRanges_ = toRanges(ranges);
   }
   shapeColors_.assign(snapshot.shapes.size(), cues_.shapeColor);
