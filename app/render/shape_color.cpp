@@ -9,6 +9,8 @@ Rgb shapeCueColor(const ColorCues& cues, const ShapeCueState& shape) {
       return cues.shaftColor;
     case ShapeRole::InstrumentJaw:
       return loadColor(cues.instrumentForce, cues.instrumentColor, shape.force);
+    case ShapeRole::Needle:
+      return cues.needleColor;  // no load known
     case ShapeRole::Obstacle:
       break;
   }

@@ -47,8 +47,10 @@ void fillShapeCues(const engine::World& world, const engine::ObstacleContactSett
   const int statics = static_cast<int>(world.shapes().size());
   s.shapeCues.assign(count, ShapeCueState{});
   const std::span<const engine::Shape> obstacles(s.shapes.data(), statics);
+  // After the static shapes come each instrument's capsules (a needle's shapes may follow).
   for (int first = statics; first + engine::kInstrumentShapes <= count; first += engine::kInstrumentShapes) {
     const int id = world.shapeOwner(first);
+    if (id < 0 || !world.hasInstrument(id)) break;
     InstrumentView v;
     v.id = id;
     v.threadForce = world.instrument(id).contactForce;

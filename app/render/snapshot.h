@@ -37,6 +37,7 @@ enum class ShapeRole {
   Obstacle,         ///< a static shape: the dome, an eyelet, a floor
   InstrumentShaft,  ///< an instrument's shaft
   InstrumentJaw,    ///< one of an instrument's jaws (its tip)
+  Needle,           ///< a piece of a needle: drawn in the needle's colours by its loadFraction
 };
 
 // Per shape, parallel to WorldSnapshot::shapes: the data its colour cue reads.
@@ -46,8 +47,8 @@ struct ShapeCueState {
   // Obstacle: the instruments' penalty force on it; shaft and jaws: their instrument's contact
   // force (InstrumentView::force) [N].
   double force = 0;
-  // Load over breakage load of the needle this shape is part of [-]; empty for every other shape
-  // (and for all of them until the needle body fills it).
+  // Load over breakage load of the needle this shape is part of [-]: any shape that has one is
+  // drawn as a needle. Empty for every other shape, and for all until the needle body fills it.
   std::optional<double> loadFraction;
 };
 

@@ -22,6 +22,7 @@ TEST(shape_color, EachRoleItsOwnColourUnloaded) {
   ShapeCueState needle;
   needle.loadFraction = 0.5;
   EXPECT_EQ(shapeCueColor(c, needle), c.needleColor);
+  EXPECT_EQ(shapeCueColor(c, state(ShapeRole::Needle, 0)), c.needleColor);  // no load fraction yet
 }
 
 // Defaults: jaws orange in full at 5 N (steel up to 2.5 N), obstacles pink at 2 N, the needle
