@@ -17,6 +17,7 @@ add_library(suturesim_engine
   collision/triangle_mesh.cpp
   rigid/instrument.cpp
   rigid/needle.cpp
+  rigid/instrument_collision.cpp
   xpbd/cosserat_rod.cpp
   topology/writhe.cpp
   topology/knot_diagram.cpp
