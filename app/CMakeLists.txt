@@ -52,6 +52,8 @@ add_library(suturesim_app
   json_writer.cpp
   atomic_file.cpp
   run_report.cpp
+  session.cpp
+  headless_video.cpp
   run_command.cpp
   validate_command.cpp
   replay_command.cpp

@@ -35,4 +35,16 @@ std::string writeFileAtomically(const std::string& path, const std::string& text
   return {};
 }
 
+// Empty when a file can be written at `path`, else why not (for --report, --video, ...).
+std::string checkOutputPath(const std::string& option, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return option + " '" + path + "' is a directory";
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec))
+    return option + " '" + path + "': directory '" + dir.string() + "' does not exist";
+  return {};
+}
+
 }  // namespace app

@@ -9,4 +9,7 @@ namespace app {
 // its old content or all of text. Returns an empty string, or what went wrong.
 std::string writeFileAtomically(const std::string& path, const std::string& text);
 
+// Empty when a file can be written at `path`, else why not (for --report, --video, ...).
+std::string checkOutputPath(const std::string& option, const std::string& path);
+
 }  // namespace app

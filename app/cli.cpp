@@ -89,9 +89,10 @@ std::string usageText() {
          "        check a scene file, an exercise config (a YAML path, or a shipped exercise:\n"
          "        frs-dome-knot) or a scripted trajectory; print every problem as\n"
          "        file:line:column: message\n"
-         "  replay REC [--verify] [--report OUT.json]\n"
-         "        replay a recording (run --record) headless from its scene file; --verify fails\n"
-         "        unless every recorded state hash matches and the recording is intact\n"
+         "  replay REC [--verify] [--report OUT.json] [--video OUT.mp4 [--fps F] [--size WxH]]\n"
+         "        replay a recording (run --record) headless from its scene file or exercise\n"
+         "        config; --verify fails unless every recorded state hash matches and the\n"
+         "        recording is intact; --video renders it as a headless run does\n"
          "  bench [--quick] [--csv OUT.csv] [--plot OUT.png]\n"
          "        speed against accuracy: this method and its alternatives on the validation\n"
          "        scenes; a CSV row per run and a PNG chart (gnuplot); --quick: about 15 s\n"
@@ -185,13 +186,15 @@ CliParse parseCli(const std::vector<std::string>& args) {
     bool runOption = false;
     for (const char* name : kRunOptions) runOption |= arg == name;
     if (replay) {
-      // replay REC [--headless] [--verify] [--report OUT.json]
+      // replay REC [--headless] [--verify] [--report OUT.json] [--video OUT.mp4 --fps F --size WxH]
       if (arg == "--headless" || arg == "--verify") {
         if (haveValue) return fail(arg + " takes no value");
         (arg == "--verify" ? o.verify : o.headless) = true;
         continue;
       }
-      if (arg != "--report") return fail("replay: option '" + arg + "' is not for 'replay' (it takes --verify, --report, --headless)");
+      if (arg != "--report" && arg != "--video" && arg != "--fps" && arg != "--size")
+        return fail("replay: option '" + arg +
+                    "' is not for 'replay' (it takes --verify, --report, --headless, --video, --fps, --size)");
     } else if (arg == "--verify") {
       return fail(command + ": option '--verify' is only for 'replay'");
     } else if (!(arg == "--set" || (run && runOption))) {

@@ -4,7 +4,10 @@
 #include <cinttypes>
 #include <cstdio>
 
+#include "app/atomic_file.h"
+#include "app/headless_video.h"
 #include "app/input/target_driver.h"
+#include "app/session.h"
 #include "app/render/color_cues.h"
 #include "app/run_report.h"
 #include "app/text_file.h"
@@ -12,6 +15,7 @@
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
 #include "exercises/exercise_config.h"
+#include "exercises/frs_dome_knot/config.h"
 #include "exercises/recording.h"
 #include "exercises/world_metrics.h"
 
@@ -40,39 +44,72 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
     err << "suturesim: warning: recorded with engine " << h.engineVersion << ", this is " << exercises::engineVersion()
         << "; the state hashes may differ\n";
 
-  if (exercises::isExerciseConfig(resolveConfigPath(h.exercise))) {
-    err << "suturesim: " << options.scene << " records the exercise '" << h.exercise
-        << "'; exercises cannot be replayed yet (the instruments are in progress)\n";
-    return kExitBadInput;
-  }
-  // Scene paths (meshes, material presets) resolve against the scene file, so the replay loads
+  // Paths in a config (meshes, presets, geometry) resolve against its file, so the replay loads
   // the file itself and insists that it is the recorded one.
+  const std::string configFile = resolveConfigPath(h.exercise);
   std::string text;
-  if (!readTextFile(h.exercise, text)) {
-    err << "suturesim: " << options.scene << ": the recorded scene file '" << h.exercise << "' cannot be read\n";
+  if (!readTextFile(configFile, text)) {
+    err << "suturesim: " << options.scene << ": the recorded config file '" << h.exercise << "' cannot be read\n";
     return kExitBadInput;
   }
   if (text != h.configText) {
-    err << "suturesim: " << options.scene << ": the scene file '" << h.exercise
+    err << "suturesim: " << options.scene << ": the config file '" << h.exercise
         << "' has changed since the recording; a replay needs the recorded text\n";
     return kExitBadInput;
   }
-  const engine::SceneLoad load = engine::loadScene(h.exercise, h.overrides);
-  if (!load.scene) {
-    for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";
+  std::optional<engine::Scene> scene;
+  std::unique_ptr<Session> session;
+  if (exercises::isExerciseConfig(configFile)) {
+    const exercises::FrsDomeKnotLoad load = exercises::loadFrsDomeKnotConfig(configFile, h.overrides);
+    if (!load.config) {
+      for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";
+      return kExitBadInput;
+    }
+    std::string error;
+    std::unique_ptr<exercises::FrsDomeKnotExercise> ex = exercises::FrsDomeKnotExercise::create(*load.config, error);
+    if (!ex) {
+      err << "suturesim: " << configFile << ": " << error << "\n";
+      return kExitBadInput;
+    }
+    session = std::make_unique<ExerciseSession>(std::move(ex), h.exercise);
+  } else {
+    engine::SceneLoad load = engine::loadScene(configFile, h.overrides);
+    if (!load.scene) {
+      for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";
+      return kExitBadInput;
+    }
+    scene = std::move(load.scene);
+    session = std::make_unique<SceneSession>(*scene, ColorCues{}.tension.warningFraction);
+  }
+  if (session->timeStep() != h.timeStep) {
+    err << "suturesim: " << options.scene << ": recorded with time step " << h.timeStep << " s, the config has "
+        << session->timeStep() << " s\n";
     return kExitBadInput;
   }
-  const engine::Scene& scene = *load.scene;
-  if (scene.world.timeStep != h.timeStep) {
-    err << "suturesim: " << options.scene << ": recorded with time step " << h.timeStep << " s, the scene has "
-        << scene.world.timeStep << " s\n";
-    return kExitBadInput;
+  for (const auto& [option, path] : {std::pair<std::string, std::string>{"--report", options.report},
+                                     {"--video", options.video}}) {
+    if (path.empty()) continue;
+    const std::string problem = checkOutputPath(option, path);
+    if (!problem.empty()) {
+      err << "suturesim: " << problem << "\n";
+      return kExitBadInput;
+    }
   }
 
-  engine::World world(scene.world);
-  for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
-  for (const engine::Shape& s : scene.shapes) world.addShape(s);
-  RunReport report(scene, rec.duration());
+  const engine::World& world = session->world();
+  RunReport report = session->makeReport(rec.duration());
+  HeadlessVideoOptions vo;
+  vo.video = options.video;
+  vo.width = options.width;
+  vo.height = options.height;
+  vo.fps = options.fps;
+  vo.focus = session->focus();
+  std::string error;
+  std::unique_ptr<HeadlessVideo> video = HeadlessVideo::open(vo, ColorCues{}, world, rec.duration(), h.timeStep, error);
+  if (!video && !error.empty()) {
+    err << "suturesim: " << error << "\n";
+    return kExitRunFailed;
+  }
 
   // The first mismatch, if any: (steps done, hash found, hash recorded).
   std::int64_t divergedAt = -1;
@@ -83,15 +120,16 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
     expected = h.initialStateHash;
   }
   std::size_t mark = 0, matched = 0;
-  // The recorded targets act exactly as they did in the run (see stepWithTargets).
-  TargetDriver driver(world);
-  exercises::WorldMetrics metrics(h.timeStep, ColorCues{}.tension.warningFraction);
+  // The recorded targets act exactly as they did in the run (Session::step).
   for (std::size_t i = 0; i < rec.steps.size(); ++i) {
+    if (video && !video->renderDue(world, error)) {
+      err << "suturesim: " << error << "\n";
+      return kExitRunFailed;
+    }
     const auto start = std::chrono::steady_clock::now();
-    const engine::StepReport step = stepWithTargets(driver, rec.steps[i], world);
+    const engine::StepReport step = session->step(rec.steps[i]);
     const auto stop = std::chrono::steady_clock::now();
     report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
-    metrics.addStep(world, rec.steps[i], {});
     const std::int64_t done = static_cast<std::int64_t>(i) + 1;
     if (mark < rec.hashes.size() && rec.hashes[mark].steps == done) {
       const std::uint64_t hash = world.stateHash();
@@ -101,12 +139,17 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
         divergedAt = done;
         found = hash;
         expected = rec.hashes[mark].hash;
+        // --verify stops at the first divergence: what follows no longer replays the session.
+        if (options.verify) break;
       }
       ++mark;
     }
   }
-  report.setFinalState(world);
-  report.setMetrics(metrics.metrics());
+  if (video && !video->finish(world, error)) {
+    err << "suturesim: " << error << "\n";
+    return kExitRunFailed;
+  }
+  session->finish(report);
   out << report.summary();
 
   char line[256];
@@ -114,6 +157,7 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
                 rec.steps.size(), rec.duration(), matched, rec.hashes.size(),
                 divergedAt == 0 ? " (the initial state differs)" : "");
   out << line;
+  if (video) video->describe(out);
   if (const int status = writeRunReport(report, options.report, out, err); status != kExitOk) return status;
   if (options.verify && divergedAt >= 0) {
     std::snprintf(line, sizeof line, "replay diverged at step %lld (t = %.3f s): state hash %s, recorded %s",

@@ -8,11 +8,14 @@
 #include <memory>
 #include <thread>
 
+#include "app/atomic_file.h"
+#include "app/headless_video.h"
 #include "app/input/target_driver.h"
 #include "app/render/camera.h"
 #include "app/render/color_cues.h"
 #include "app/render/offscreen.h"
 #include "app/run_report.h"
+#include "app/session.h"
 #include "app/text_file.h"
 #include "app/validate_command.h"
 #include "app/video/ffmpeg_encoder.h"
@@ -22,6 +25,8 @@
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
 #include "exercises/exercise_config.h"
+#include "exercises/frs_dome_knot/config.h"
+#include "exercises/frs_dome_knot/exercise.h"
 #include "exercises/recording.h"
 #include "exercises/trajectory.h"
 #include "exercises/world_metrics.h"
@@ -32,45 +37,38 @@ namespace {
 // More steps than this is a typo in the duration or the time step.
 constexpr double kMaxSteps = 1e12;
 
-// Empty when a file can be written at `path`, else why not (for --report, --video, ...).
-std::string checkOutputPath(const std::string& option, const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return option + " '" + path + "' is a directory";
-  fs::path dir = fs::path(path).parent_path();
-  if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir, ec))
-    return option + " '" + path + "': directory '" + dir.string() + "' does not exist";
-  return {};
-}
-
 bool hasDisplay() {
   const char* d = std::getenv("DISPLAY");
   return d != nullptr && *d != '\0';
 }
 
-// Headless run; with --video or --screenshot every frame is rendered offscreen (EGL) at its
-// simulated time: frame k at k / fps, the screenshot at --at (default: the end).
-int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps, const CliOptions& options,
-                const ColorCues& cues, const exercises::Trajectory* script, std::ostream& out, std::ostream& err) {
-  engine::World world(scene.world);
-  for (const engine::ThreadDef& t : scene.threads) world.createThread(t);
-  for (const engine::Shape& s : scene.shapes) world.addShape(s);
-  RunReport report(scene, duration);
+HeadlessVideoOptions videoOptions(const CliOptions& o) {
+  HeadlessVideoOptions v;
+  v.video = o.video;
+  v.screenshot = o.screenshot;
+  v.screenshotAt = o.screenshotAt;
+  v.width = o.width;
+  v.height = o.height;
+  v.fps = o.fps;
+  return v;
+}
 
-  // The instruments' targets: at rest on the thread ends with open jaws, or scripted.
-  TargetDriver driver(world);
-  exercises::InstrumentTargets targets = restingTargets(driver, world);
-  // No instrument bodies yet, so no instrument contacts.
-  exercises::WorldMetrics metrics(scene.world.timeStep, cues.tension.warningFraction);
+// Headless run of a session; with --video or --screenshot every frame is rendered offscreen
+// (EGL) at its simulated time (HeadlessVideo). The targets rest where the instruments start, or
+// follow the script; --record writes them as the run goes (see exercises/recording.h).
+int runHeadless(Session& session, double duration, std::int64_t steps, const CliOptions& options,
+                const ColorCues& cues, const exercises::Trajectory* script, const std::string& configFile,
+                const std::optional<Bounds>& focus, std::ostream& out, std::ostream& err) {
+  const engine::World& world = session.world();
+  RunReport report = session.makeReport(duration);
+  exercises::InstrumentTargets targets = session.restingTargets();
 
-  // --record: written as the run goes (see exercises/recording.h), the targets of every step.
   std::unique_ptr<exercises::RecordingWriter> recorder;
   if (!options.record.empty()) {
     exercises::RecordingHeader header;
-    header.timeStep = scene.world.timeStep;
+    header.timeStep = session.timeStep();
     header.exercise = options.scene;
-    readTextFile(options.scene, header.configText);  // loaded just above, so it is there
+    readTextFile(configFile, header.configText);  // loaded just before, so it is there
     header.overrides = options.overrides;
     header.initialStateHash = world.stateHash();
     recorder = std::make_unique<exercises::RecordingWriter>(options.record, header);
@@ -80,72 +78,25 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
     }
   }
 
-  const bool video = !options.video.empty(), shot = !options.screenshot.empty();
-  std::unique_ptr<OffscreenRenderer> gfx;
-  FfmpegEncoder encoder;
-  OrbitCamera camera;
-  Bounds bounds;
-  if (video || shot) {
-    std::string error;
-    gfx = OffscreenRenderer::create(options.width, options.height, 4, error);
-    if (!gfx) {
-      err << "suturesim: cannot render headless: " << error << "\n";
-      return kExitRunFailed;
-    }
-    gfx->renderer().setColorCues(cues);
-    bounds = sceneBounds(takeSnapshot(world));
-    camera = frameBounds(bounds, static_cast<float>(options.width) / static_cast<float>(options.height));
+  std::string error;
+  HeadlessVideoOptions vo = videoOptions(options);
+  vo.focus = focus;
+  std::unique_ptr<HeadlessVideo> video = HeadlessVideo::open(vo, cues, world, duration, session.timeStep(), error);
+  if (!video && !error.empty()) {
+    err << "suturesim: " << error << "\n";
+    return kExitRunFailed;
   }
-  if (video) {
-    const std::string error = encoder.open(options.video, options.width, options.height, options.fps);
-    if (!error.empty()) {
+
+  for (std::int64_t i = 0; i < steps; ++i) {
+    if (video && !video->renderDue(world, error)) {
       err << "suturesim: " << error << "\n";
       return kExitRunFailed;
     }
-  }
-  const std::int64_t frames = video ? videoFrameCount(duration, options.fps) : 0;
-  const double shotTime = options.screenshotAt.value_or(duration);
-  std::int64_t nextFrame = 0;
-  bool shotDone = !shot;
-  const double halfStep = 0.5 * scene.world.timeStep;
-  const RenderOptions renderOptions;
-
-  // Renders what is due at the current simulated time; false (with the message on err) if
-  // writing failed.
-  auto renderDue = [&]() -> bool {
-    const double t = world.time();
-    const bool frameDue = nextFrame < frames && videoFrameTime(nextFrame, options.fps) <= t + halfStep;
-    const bool shotDue = !shotDone && shotTime <= t + halfStep;
-    if (!frameDue && !shotDue) return true;
-    const WorldSnapshot snapshot = takeSnapshot(world);
-    const Image image = gfx->render(snapshot, bounds, camera, renderOptions);
-    while (nextFrame < frames && videoFrameTime(nextFrame, options.fps) <= t + halfStep) {
-      const std::string error = encoder.writeFrame(image.rgb);
-      if (!error.empty()) {
-        err << "suturesim: " << error << "\n";
-        return false;
-      }
-      ++nextFrame;
-    }
-    if (shotDue) {
-      const std::string error = writePng(options.screenshot, image);
-      if (!error.empty()) {
-        err << "suturesim: --screenshot: " << error << "\n";
-        return false;
-      }
-      shotDone = true;
-    }
-    return true;
-  };
-
-  for (std::int64_t i = 0; i < steps; ++i) {
-    if (gfx && !renderDue()) return kExitRunFailed;
     if (script) script->sample(world.time(), targets);
     const auto start = std::chrono::steady_clock::now();
-    const engine::StepReport step = stepWithTargets(driver, targets, world);
+    const engine::StepReport step = session.step(targets);
     const auto stop = std::chrono::steady_clock::now();
     report.addStep(step, world.breakEvents(), std::chrono::duration<double, std::milli>(stop - start).count());
-    metrics.addStep(world, targets, {});
     if (recorder && !recorder->addStep(targets, [&] { return world.stateHash(); })) {
       err << "suturesim: --record: " << recorder->error() << "\n";
       return kExitRunFailed;
@@ -155,33 +106,14 @@ int runHeadless(const engine::Scene& scene, double duration, std::int64_t steps,
     err << "suturesim: --record: " << recorder->error() << "\n";
     return kExitRunFailed;
   }
-  if (gfx) {
-    if (!renderDue()) return kExitRunFailed;
-    // Frames left by rounding show the final state.
-    while (nextFrame < frames) {
-      const Image image = gfx->render(takeSnapshot(world), bounds, camera, renderOptions);
-      const std::string error = encoder.writeFrame(image.rgb);
-      if (!error.empty()) {
-        err << "suturesim: " << error << "\n";
-        return kExitRunFailed;
-      }
-      ++nextFrame;
-    }
+  if (video && !video->finish(world, error)) {
+    err << "suturesim: " << error << "\n";
+    return kExitRunFailed;
   }
-  report.setFinalState(world);
-  report.setMetrics(metrics.metrics());
-  if (video) {
-    const std::string error = encoder.finish();
-    if (!error.empty()) {
-      err << "suturesim: " << error << "\n";
-      return kExitRunFailed;
-    }
-  }
+  session.finish(report);
   out << report.summary();
   const int status = writeRunReport(report, options.report, out, err);
-  if (video) out << "video: " << options.video << " (" << frames << " frames, " << options.width << "x"
-                 << options.height << ", " << options.fps << " fps)\n";
-  if (shot) out << "screenshot: " << options.screenshot << " (t = " << shotTime << " s)\n";
+  if (video) video->describe(out);
   if (recorder) out << "recording: " << options.record << " (" << recorder->stepCount() << " steps)\n";
   return status;
 }
@@ -223,23 +155,48 @@ int runHeadlessBenchmark(const engine::Scene& scene, const CliOptions& options, 
 }  // namespace
 
 int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) {
-  if (const std::string config = resolveConfigPath(options.scene); exercises::isExerciseConfig(config)) {
-    // The exercise's instruments are not in the engine yet; say so instead of a scene error.
-    err << "suturesim: " << config << " is an exercise config; exercises cannot run yet (the instruments "
-        << "are in progress), 'suturesim validate " << options.scene << "' checks it\n";
-    return kExitBadInput;
+  // An exercise config (its top-level `exercise` key) or a scene.
+  const std::string configFile = resolveConfigPath(options.scene);
+  const bool isExercise = exercises::isExerciseConfig(configFile);
+  std::optional<engine::Scene> scene;
+  std::optional<exercises::FrsDomeKnotConfig> exercise;
+  if (isExercise) {
+    exercises::FrsDomeKnotLoad load = exercises::loadFrsDomeKnotConfig(configFile, options.overrides);
+    if (!load.config) {
+      for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";
+      return kExitBadInput;
+    }
+    exercise = std::move(load.config);
+  } else {
+    engine::SceneLoad load = engine::loadScene(options.scene, options.overrides);
+    if (!load.scene) {
+      for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";
+      return kExitBadInput;
+    }
+    scene = std::move(load.scene);
   }
-  const engine::SceneLoad load = engine::loadScene(options.scene, options.overrides);
-  if (!load.scene) {
-    for (const engine::ConfigError& e : load.errors) err << e.str() << "\n";
-    return kExitBadInput;
+  const engine::Real timeStep = isExercise ? exercise->timeStep : scene->world.timeStep;
+
+  std::optional<exercises::Trajectory> script;
+  if (!options.script.empty()) {
+    exercises::TrajectoryLoad t = exercises::loadTrajectory(options.script);
+    if (!t.trajectory) {
+      for (const engine::ConfigError& e : t.errors) err << e.str() << "\n";
+      return kExitBadInput;
+    }
+    script = std::move(t.trajectory);
+  } else if (isExercise && exercise->script) {
+    script = exercise->script;
   }
-  const engine::Scene& scene = *load.scene;
-  const engine::Real duration = options.duration.value_or(scene.duration);
-  const double stepCount = std::round(duration / scene.world.timeStep);
+  // An exercise runs to the end of its script and half a second more (the thread settles and the
+  // last observation is made), else to its time limit; a scene for its duration.
+  const engine::Real defaultDuration =
+      isExercise ? (script ? script->endTime() + 0.5 : exercise->timeLimit) : scene->duration;
+  const engine::Real duration = options.duration.value_or(defaultDuration);
+  const double stepCount = std::round(duration / timeStep);
   if (!(stepCount <= kMaxSteps)) {
-    err << "suturesim: duration " << duration << " s at time step " << scene.world.timeStep << " s needs "
-        << stepCount << " steps, more than " << kMaxSteps << "\n";
+    err << "suturesim: duration " << duration << " s at time step " << timeStep << " s needs " << stepCount
+        << " steps, more than " << kMaxSteps << "\n";
     return kExitBadInput;
   }
   for (const auto& [option, path] : {std::pair<std::string, std::string>{"--report", options.report},
@@ -262,8 +219,10 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     }
     cues = *c.cues;
   }
+  if (isExercise) cues.tension.warningFraction = exercise->cues.tensionWarning;
 
-  if (!options.script.empty() && !options.headless && hasDisplay()) {
+  const bool window = !options.headless && hasDisplay();
+  if (!isExercise && !options.script.empty() && window) {
     err << "suturesim: --script drives headless runs (in the window the devices drive); add --headless\n";
     return kExitBadInput;
   }
@@ -274,12 +233,15 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
       return kExitBadInput;
     }
   }
-  if (!options.headless && hasDisplay()) {
-    const WindowResult w = runWindowSession(scene, options, cues, out, err);
+  if (window && !isExercise) {
+    const WindowResult w = runWindowSession(*scene, options, cues, out, err);
     if (w.opened) return w.status;
     err << "suturesim: no window (" << w.error << "); running headless\n";
+  } else if (window) {
+    // The window's physics thread (SimulationLoop) steps scenes only so far.
+    err << "suturesim: the exercise window session is not built yet; running headless\n";
   }
-  if (options.screenshotAt && *options.screenshotAt > duration + 0.5 * scene.world.timeStep) {
+  if (options.screenshotAt && *options.screenshotAt > duration + 0.5 * timeStep) {
     err << "suturesim: --at " << *options.screenshotAt << " is after the end of the run (" << duration << " s)\n";
     return kExitBadInput;
   }
@@ -287,18 +249,28 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     err << "suturesim: --udp-port drives the window session; a headless run is not in real time\n";
     return kExitBadInput;
   }
-  if (options.measureFpsFrames) return runHeadlessBenchmark(scene, options, out, err, cues);
-  std::optional<exercises::Trajectory> script;
-  if (!options.script.empty()) {
-    exercises::TrajectoryLoad t = exercises::loadTrajectory(options.script);
-    if (!t.trajectory) {
-      for (const engine::ConfigError& e : t.errors) err << e.str() << "\n";
+  if (options.measureFpsFrames) {
+    if (isExercise) {
+      err << "suturesim: --measure-fps measures scenes; exercises run headless at their own pace\n";
       return kExitBadInput;
     }
-    script = std::move(t.trajectory);
+    return runHeadlessBenchmark(*scene, options, out, err, cues);
   }
-  return runHeadless(scene, duration, static_cast<std::int64_t>(stepCount), options, cues, script ? &*script : nullptr,
-                     out, err);
+  const auto steps = static_cast<std::int64_t>(stepCount);
+  if (!isExercise) {
+    SceneSession session(*scene, cues.tension.warningFraction);
+    return runHeadless(session, duration, steps, options, cues, script ? &*script : nullptr, options.scene,
+                       std::nullopt, out, err);
+  }
+  std::string error;
+  std::unique_ptr<exercises::FrsDomeKnotExercise> ex = exercises::FrsDomeKnotExercise::create(*exercise, error);
+  if (!ex) {
+    err << "suturesim: " << configFile << ": " << error << "\n";
+    return kExitBadInput;
+  }
+  ExerciseSession session(std::move(ex), options.scene);
+  return runHeadless(session, duration, steps, options, cues, script ? &*script : nullptr, configFile,
+                     session.focus(), out, err);
 }
 
 }  // namespace app

@@ -21,6 +21,62 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
+// The "exercise" object of a report: the knot state machine's end state, score and events.
+void writeExercise(JsonWriter& w, const exercises::ExerciseOutcome& o) {
+  w.key("exercise").beginObject();
+  w.key("name").string(o.exercise);
+  w.key("phase").string(exercises::knotPhaseName(o.phase));
+  w.key("complete").boolean(o.complete);
+  w.key("completion_time");
+  if (o.complete)
+    w.number(o.completionTime);
+  else
+    w.null();
+  w.key("threaded").boolean(o.threaded);
+  w.key("knot").beginObject();
+  w.key("class").string(engine::surgicalKnotClassName(o.knotClass));
+  w.key("throws").beginArray();
+  for (const engine::Throw& t : o.throws) {
+    w.beginObject(true);
+    w.key("double").boolean(t.isDouble);
+    w.key("handedness").string(t.handedness == engine::Handedness::Right ? "right" : "left");
+    w.key("turns").number(t.turns);
+    w.endObject();
+  }
+  w.endArray();
+  w.key("tight").boolean(o.tight);
+  w.key("tightness").number(o.tightness);
+  w.key("air_knot").boolean(o.airKnot);
+  w.key("ring_distance").number(o.ringDistance);
+  w.key("loops").integer(o.loops);
+  w.endObject();
+  w.key("tail_cuts").integer(o.tailCuts);
+  w.key("cuts_before_tied").integer(o.cutsBeforeTied);
+  w.key("ruptures").integer(o.ruptures);
+  w.key("score").beginObject();
+  w.key("total").number(o.score.total);
+  w.key("time").number(o.score.metrics.time);
+  w.key("time_over_warning").number(o.score.metrics.overWarning);
+  w.key("breakage").number(o.score.metrics.breakage);
+  w.key("collisions").number(o.score.metrics.collisions);
+  w.key("collision_time").number(o.score.metrics.collisionTime);
+  w.key("path_length").number(o.score.metrics.pathLength);
+  w.key("air_knot").number(o.score.airKnot);
+  w.key("loops").number(o.score.loops);
+  w.key("cut_before_tied").number(o.score.cutBeforeTied);
+  w.endObject();
+  w.key("events").beginArray();
+  for (const exercises::KnotEvent& e : o.events) {
+    w.beginObject(true);
+    w.key("time").number(e.time);
+    w.key("kind").string(exercises::knotEventName(e.kind));
+    w.key("detail").string(e.detail);
+    w.endObject();
+  }
+  w.endArray();
+  w.endObject();
+}
+
 }  // namespace
 
 WallTimeStats wallTimeStats(std::vector<double> samplesMs) {
@@ -40,6 +96,14 @@ RunReport::RunReport(const engine::Scene& scene, engine::Real duration)
     : sceneName_(scene.name), sceneFile_(scene.path), duration_(duration), timeStep_(scene.world.timeStep) {
   for (const engine::ThreadDef& t : scene.threads) segments_.push_back(t.segments);
 }
+
+RunReport::RunReport(std::string name, std::string file, engine::Real duration, engine::Real timeStep,
+                     std::vector<int> segments)
+    : sceneName_(std::move(name)),
+      sceneFile_(std::move(file)),
+      duration_(duration),
+      timeStep_(timeStep),
+      segments_(std::move(segments)) {}
 
 void RunReport::addStep(const engine::StepReport& step, const std::vector<engine::BreakEvent>& breaks,
                         double wallMs) {
@@ -141,8 +205,15 @@ std::string RunReport::json() const {
     perInstrument("path_length", m.pathLength);
     perInstrument("collisions", m.collisions);
     perInstrument("collision_time", m.collisionTime);
+    perInstrument("contact_force_max", m.contactForceMax);
+    perInstrument("contact_force_mean", m.contactForceMean);
+    perInstrument("grasps", m.grasps);
+    perInstrument("releases", m.releases);
+    perInstrument("drops", m.drops);
+    perInstrument("cuts", m.cuts);
     w.endObject();
   }
+  if (exercise_) writeExercise(w, *exercise_);
   w.key("failure");
   if (failed())
     w.string(failureReason());
@@ -192,6 +263,14 @@ std::string RunReport::summary() const {
        format("%.4g", health_.maxTension) + " N, breaks " + std::to_string(breaks_.size());
   if (failed()) s += ", " + failureReason();
   s += "\n";
+  if (exercise_) {
+    const exercises::ExerciseOutcome& o = *exercise_;
+    s += "exercise: " + std::string(exercises::knotPhaseName(o.phase)) + ", " +
+         (o.threaded ? "through both eyelets" : "not through both eyelets") + ", knot " +
+         engine::surgicalKnotClassName(o.knotClass) + " (" + std::to_string(o.throws.size()) + " throws" +
+         (o.tight ? ", tight" : "") + (o.airKnot ? ", air knot" : "") + "), tails cut " +
+         std::to_string(o.tailCuts) + ", score " + format("%.1f", o.score.total) + "\n";
+  }
   return s;
 }
 

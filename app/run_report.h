@@ -12,6 +12,7 @@
 #include "engine/scene/scene.h"
 #include "engine/solver/step_report.h"
 #include "engine/solver/world.h"
+#include "exercises/frs_dome_knot/exercise.h"
 #include "exercises/metrics.h"
 
 namespace app {
@@ -37,6 +38,8 @@ struct RunHealth {
 class RunReport {
  public:
   RunReport(const engine::Scene& scene, engine::Real duration);
+  // An exercise's run: its name, config file, time step and thread segments.
+  RunReport(std::string name, std::string file, engine::Real duration, engine::Real timeStep, std::vector<int> segments);
 
   // After each World::step(), with the step's break events and its wall time.
   void addStep(const engine::StepReport& step, const std::vector<engine::BreakEvent>& breaks, double wallMs);
@@ -45,6 +48,8 @@ class RunReport {
   // The run's exercise metrics (tension statistics, time over the warning, instrument paths and
   // collisions), written as "metrics" in the JSON.
   void setMetrics(const exercises::Metrics& metrics) { metrics_ = metrics; }
+  // An exercise's state at the end: phase, knot, completion, score; written as "exercise".
+  void setExercise(const exercises::ExerciseOutcome& outcome) { exercise_ = outcome; }
 
   std::int64_t steps() const { return static_cast<std::int64_t>(wallMs_.size()); }
   const RunHealth& health() const { return health_; }
@@ -74,6 +79,7 @@ class RunReport {
   std::vector<double> wallMs_;
   RunHealth health_;
   std::optional<exercises::Metrics> metrics_;
+  std::optional<exercises::ExerciseOutcome> exercise_;
   engine::Real firstFailureTime_ = 0;
   std::vector<engine::BreakEvent> breaks_;
   engine::Real simTime_ = 0;

@@ -53,6 +53,12 @@ void MetricsAccumulator::addStep(const StepSample& s) {
       if (!wasColliding_[i]) ++m_.collisions[i];
     }
     wasColliding_[i] = s.colliding[i];
+    m_.contactForceMax[i] = std::max(m_.contactForceMax[i], s.contactForce[i]);
+    m_.contactForceMean[i] += (s.contactForce[i] - m_.contactForceMean[i]) / static_cast<double>(m_.steps);
+    m_.grasps[i] += s.grasps[i];
+    m_.releases[i] += s.releases[i];
+    m_.drops[i] += s.drops[i];
+    m_.cuts[i] += s.cuts[i];
   }
 }
 

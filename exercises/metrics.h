@@ -24,6 +24,9 @@ struct StepSample {
   std::array<engine::Vec3, kInstrumentCount> tips{};  ///< instrument tip positions after the step [m]
   std::array<bool, kInstrumentCount> colliding{};     ///< instrument touching the dome or an eyelet
   int breaks = 0;                                     ///< thread ruptures in this step
+  std::array<double, kInstrumentCount> contactForce{};  ///< instrument's contact force on the thread this step [N]
+  // Instrument events of this step (engine InstrumentEventKind), per instrument.
+  std::array<int, kInstrumentCount> grasps{}, releases{}, drops{}, cuts{};
 };
 
 struct Metrics {
@@ -38,6 +41,9 @@ struct Metrics {
   std::array<double, kInstrumentCount> pathLength{};  ///< tip path per instrument [m]
   std::array<int, kInstrumentCount> collisions{};     ///< contacts begun, per instrument
   std::array<double, kInstrumentCount> collisionTime{};  ///< time in contact, per instrument [s]
+  std::array<double, kInstrumentCount> contactForceMax{};  ///< largest contact force on the thread [N]
+  std::array<double, kInstrumentCount> contactForceMean{};  ///< mean over steps [N]
+  std::array<int, kInstrumentCount> grasps{}, releases{}, drops{}, cuts{};
 
   double totalPathLength() const;
   int totalCollisions() const;

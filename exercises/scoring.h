@@ -21,6 +21,9 @@ struct ScoringWeights {
   engine::Real collision = 5;            ///< per instrument collision (contact begun) [points]
   engine::Real collisionTime = 10;       ///< per second of instrument contact [points/s]
   engine::Real pathLength = 20;          ///< per metre of instrument tip path, all instruments [points/m]
+  engine::Real airKnot = 50;             ///< knot tightened away from the ring [points]
+  engine::Real loop = 20;                ///< per accidental loop formed [points]
+  engine::Real cutBeforeTied = 100;      ///< per scissors cut of the suture before the knot is tied [points]
 };
 
 }  // namespace exercises

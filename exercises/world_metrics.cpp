@@ -2,8 +2,7 @@
 
 namespace exercises {
 
-void WorldMetrics::addStep(const engine::World& world, const InstrumentTargets& tips,
-                           const std::array<bool, kInstrumentCount>& colliding) {
+void WorldMetrics::fillThreads(const engine::World& world, StepSample& sample) {
   const std::vector<engine::Thread>& threads = world.threads();
   tensions_.resize(threads.size());
   threads_.resize(threads.size());
@@ -13,11 +12,41 @@ void WorldMetrics::addStep(const engine::World& world, const InstrumentTargets& 
     for (const engine::ThreadSegment& s : threads[i].segments()) t.push_back(s.tension);
     threads_[i] = ThreadTensionSample{t, threads[i].material().ruptureForce};
   }
-  StepSample sample;
   sample.threads = threads_;
+  sample.breaks = static_cast<int>(world.breakEvents().size());
+}
+
+void WorldMetrics::addStep(const engine::World& world, const InstrumentTargets& tips,
+                           const std::array<bool, kInstrumentCount>& colliding) {
+  StepSample sample;
+  fillThreads(world, sample);
   for (std::size_t i = 0; i < tips.size(); ++i) sample.tips[i] = tips[i].position;
   sample.colliding = colliding;
-  sample.breaks = static_cast<int>(world.breakEvents().size());
+  accumulator_.addStep(sample);
+}
+
+void WorldMetrics::addStep(const engine::World& world, const std::array<int, kInstrumentCount>& instruments,
+                           const std::array<bool, kInstrumentCount>& colliding) {
+  StepSample sample;
+  fillThreads(world, sample);
+  for (int i = 0; i < kInstrumentCount; ++i) {
+    if (instruments[i] < 0 || !world.hasInstrument(instruments[i])) continue;
+    const engine::InstrumentState& s = world.instrument(instruments[i]);
+    sample.tips[i] = s.pose.tip;
+    sample.contactForce[i] = s.contactForce;
+  }
+  for (const engine::InstrumentEvent& e : world.instrumentEvents()) {
+    for (int i = 0; i < kInstrumentCount; ++i) {
+      if (instruments[i] != e.instrument) continue;
+      switch (e.kind) {
+        case engine::InstrumentEventKind::Grasp: ++sample.grasps[i]; break;
+        case engine::InstrumentEventKind::Release: ++sample.releases[i]; break;
+        case engine::InstrumentEventKind::Drop: ++sample.drops[i]; break;
+        case engine::InstrumentEventKind::Cut: ++sample.cuts[i]; break;
+      }
+    }
+  }
+  sample.colliding = colliding;
   accumulator_.addStep(sample);
 }
 

@@ -16,9 +16,14 @@ class WorldMetrics {
   // After World::step(): the threads' tensions and the step's breaks come from the world; the
   // instruments' tip positions (their targets until the instruments exist) and contacts from the caller.
   void addStep(const engine::World& world, const InstrumentTargets& tips, const std::array<bool, kInstrumentCount>& colliding);
+  // The same for a world with engine instruments (ids in Instrument order, -1: none): their real
+  // tips, their contact forces on the thread and their grasp, release, drop and cut events.
+  void addStep(const engine::World& world, const std::array<int, kInstrumentCount>& instruments,
+               const std::array<bool, kInstrumentCount>& colliding);
   Metrics metrics() const { return accumulator_.metrics(); }
 
  private:
+  void fillThreads(const engine::World& world, StepSample& sample);
   MetricsAccumulator accumulator_;
   std::vector<std::vector<double>> tensions_;  // per thread, reused from step to step
   std::vector<ThreadTensionSample> threads_;

@@ -19,7 +19,8 @@ constexpr std::string_view kRequired[] = {"exercise", "geometry", "eyelets", "ne
 constexpr std::string_view kThreadKeys[] = {"material", "length", "segments"};
 constexpr std::string_view kCueKeys[] = {"tension_warning", "instrument_force_warning", "dome_force_warning"};
 constexpr std::string_view kScoringKeys[] = {"max_score", "time",          "time_over_warning", "breakage",
-                                             "collision", "collision_time", "path_length"};
+                                             "collision", "collision_time", "path_length", "air_knot",
+                                             "loop",      "cut_before_tied"};
 constexpr std::string_view kFrictionKeys[] = {"dome", "eyelets"};
 constexpr std::string_view kExercises[] = {kFrsDomeKnotName};
 constexpr int kMaxSegments = 2000;
@@ -218,6 +219,9 @@ class ConfigParser {
                   : key == "breakage"          ? &s.breakage
                   : key == "collision"         ? &s.collision
                   : key == "collision_time"    ? &s.collisionTime
+                  : key == "air_knot"          ? &s.airKnot
+                  : key == "loop"              ? &s.loop
+                  : key == "cut_before_tied"   ? &s.cutBeforeTied
                                                : &s.pathLength;
       reader_.readReal(v, w, *out, engine::isNonNegative, "be at least 0 (a penalty weight)");
     });

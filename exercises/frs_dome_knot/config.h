@@ -12,7 +12,8 @@
 //   script: frs-dome-knot.traj.yaml   # optional scripted trajectory, relative to the config
 //   cues: {tension_warning: 0.5, instrument_force_warning: 5, dome_force_warning: 2}   # optional
 //   scoring: {max_score: 600, time: 1, time_over_warning: 10, breakage: 100,          # optional
-//             collision: 5, collision_time: 10, path_length: 20}
+//             collision: 5, collision_time: 10, path_length: 20,
+//             air_knot: 50, loop: 20, cut_before_tied: 100}
 //   friction: {dome: 0.3, eyelets: 0.2}   # optional: Coulomb coefficients against the thread
 // Missing optional keys keep the defaults of CueThresholds, ScoringWeights and below.
 

@@ -1,0 +1,135 @@
+#include "exercises/frs_dome_knot/knot_progress.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace exercises {
+
+const char* knotPhaseName(KnotPhase p) {
+  switch (p) {
+    case KnotPhase::Threading: return "threading";
+    case KnotPhase::Threaded: return "threaded";
+    case KnotPhase::Throwing: return "throwing";
+    case KnotPhase::Tied: return "tied";
+    case KnotPhase::Complete: return "complete";
+    case KnotPhase::TimedOut: return "timed-out";
+  }
+  return "?";
+}
+
+const char* knotEventName(KnotEventKind k) {
+  switch (k) {
+    case KnotEventKind::Threaded: return "threaded";
+    case KnotEventKind::Unthreaded: return "unthreaded";
+    case KnotEventKind::ThrowTied: return "throw-tied";
+    case KnotEventKind::ThrowUndone: return "throw-undone";
+    case KnotEventKind::KnotClass: return "knot-class";
+    case KnotEventKind::LoopFormed: return "loop-formed";
+    case KnotEventKind::Tightened: return "tightened";
+    case KnotEventKind::AirKnot: return "air-knot";
+    case KnotEventKind::Seated: return "seated";
+    case KnotEventKind::CutBeforeTied: return "cut-before-tied";
+    case KnotEventKind::TailCut: return "tail-cut";
+    case KnotEventKind::ThreadBroken: return "thread-broken";
+    case KnotEventKind::Completed: return "completed";
+    case KnotEventKind::TimedOut: return "timed-out";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string describeThrow(const engine::Throw& t) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s %s throw, %.2f turns", t.isDouble ? "double" : "single",
+                t.handedness == engine::Handedness::Right ? "right-handed" : "left-handed", t.turns);
+  return buf;
+}
+
+}  // namespace
+
+bool KnotProgress::knotIsRight(const engine::SurgicalKnotReport& r) const {
+  if (static_cast<int>(r.throws.size()) < rules_.requiredThrows) return false;
+  // The analyser's classes already check the alternation of hands and the first throw.
+  if (rules_.requiredThrows == 1)
+    return r.knotClass == (rules_.firstThrowDouble ? engine::SurgicalKnotClass::DoubleThrow
+                                                   : engine::SurgicalKnotClass::HalfKnot);
+  return r.knotClass == (rules_.firstThrowDouble ? engine::SurgicalKnotClass::Surgeons : engine::SurgicalKnotClass::Square);
+}
+
+void KnotProgress::emit(std::vector<KnotEvent>& out, double t, KnotEventKind k, std::string detail) {
+  out.push_back(KnotEvent{t, k, std::move(detail)});
+  events_.push_back(out.back());
+}
+
+std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
+  std::vector<KnotEvent> out;
+  const double t = o.time;
+  if (phase_ == KnotPhase::Complete || phase_ == KnotPhase::TimedOut) return out;
+  knot_ = o.knot;
+
+  for (; ruptures_ < o.ruptures; ++ruptures_) emit(out, t, KnotEventKind::ThreadBroken);
+
+  const bool threaded = std::abs(o.eyeletLinking[0]) == 1 && std::abs(o.eyeletLinking[1]) == 1;
+  if (threaded != threaded_) emit(out, t, threaded ? KnotEventKind::Threaded : KnotEventKind::Unthreaded);
+  threaded_ = threaded;
+
+  const std::vector<engine::Throw>& throws = o.knot.throws;
+  if (throws.size() > throwCount_)
+    for (std::size_t i = throwCount_; i < throws.size(); ++i)
+      emit(out, t, KnotEventKind::ThrowTied, "throw " + std::to_string(i + 1) + ": " + describeThrow(throws[i]));
+  else if (throws.size() < throwCount_)
+    emit(out, t, KnotEventKind::ThrowUndone, std::to_string(throws.size()) + " throws left");
+  throwCount_ = throws.size();
+  if (o.knot.knotClass != class_) emit(out, t, KnotEventKind::KnotClass, engine::surgicalKnotClassName(o.knot.knotClass));
+  class_ = o.knot.knotClass;
+
+  if (o.knot.loops.size() > loopCount_) {
+    loopsFormed_ += static_cast<int>(o.knot.loops.size() - loopCount_);
+    emit(out, t, KnotEventKind::LoopFormed, std::to_string(o.knot.loops.size()) + " loops");
+  }
+  loopCount_ = o.knot.loops.size();
+
+  // Tight: knotted and drawn together; seated or in the air is judged when it tightens.
+  const bool tight = !throws.empty() && o.knot.tightness > 0 && o.knot.tightness <= rules_.maxTightness;
+  if (tight && !tight_) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "tightness %.1f, %.2f mm from the ring", o.knot.tightness,
+                  o.knot.ringDistance * 1e3);
+    emit(out, t, KnotEventKind::Tightened, buf);
+    airKnot_ = o.knot.airKnot;
+    emit(out, t, airKnot_ ? KnotEventKind::AirKnot : KnotEventKind::Seated);
+  }
+  tight_ = tight;
+
+  const bool wasTied = tied_;
+  tied_ = threaded && tight && knotIsRight(o.knot);
+  // A cut counts as a tail's when the knot was tied before it or is tied after it.
+  for (; cuts_ < o.cuts; ++cuts_) {
+    if (wasTied || tied_) {
+      ++tailCuts_;
+      emit(out, t, KnotEventKind::TailCut, "tail " + std::to_string(tailCuts_));
+    } else {
+      ++cutsBeforeTied_;
+      emit(out, t, KnotEventKind::CutBeforeTied);
+    }
+  }
+
+  if (tied_ && tailCuts_ >= rules_.requiredCuts) {
+    phase_ = KnotPhase::Complete;
+    completionTime_ = t;
+    emit(out, t, KnotEventKind::Completed);
+  } else if (t >= rules_.timeLimit) {
+    phase_ = KnotPhase::TimedOut;
+    emit(out, t, KnotEventKind::TimedOut);
+  } else if (!threaded) {
+    phase_ = KnotPhase::Threading;
+  } else if (throws.empty()) {
+    phase_ = KnotPhase::Threaded;
+  } else {
+    phase_ = tied_ ? KnotPhase::Tied : KnotPhase::Throwing;
+  }
+  return out;
+}
+
+}  // namespace exercises

@@ -1,0 +1,111 @@
+#pragma once
+// The FRS dome knot task's goals as a state machine over what the thread's geometry shows, never
+// over the gestures that made it: the suture through both eyelets, the throws in the order tied
+// (engine/topology/surgical_knot.h), the knot seated at the ring or tightened in the air, loops,
+// tightness, the tails cut by the scissors, the time limit. Pure: observations in, events out.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/topology/surgical_knot.h"
+
+namespace exercises {
+
+// What the thread looks like after a step (built by observeKnot from the world, or in tests from
+// constructed curves).
+struct KnotObservation {
+  double time = 0;                          ///< [s]
+  std::array<int, 2> eyeletLinking{0, 0};   ///< linking number of the closed suture with each eyelet
+  engine::SurgicalKnotReport knot;          ///< of the suture, with the ring between the eyelets
+  int ruptures = 0;                         ///< thread breaks by tension so far (not cuts)
+  int cuts = 0;                             ///< scissors cuts so far
+};
+
+enum class KnotPhase {
+  Threading,  ///< the suture is not through both eyelets
+  Threaded,   ///< through both, no throw yet
+  Throwing,   ///< throws tied, the knot not yet complete
+  Tied,       ///< the required knot is tied tight (seated or in the air); tails not cut
+  Complete,   ///< tied and both tails cut
+  TimedOut,   ///< the time limit passed first
+};
+const char* knotPhaseName(KnotPhase p);
+
+struct KnotRules {
+  int requiredThrows = 3;  ///< FRS: a surgeon's knot (a double throw, then a single) and one more throw
+  bool firstThrowDouble = true;  ///< the first throw must be a double throw (surgeon's knot)
+  // Tight: knot radius over thread radius at most this (a loose throw is ten times wider or more;
+  // a knot pulled down on itself measures 4-8, README "Knot topology").
+  double maxTightness = 12;
+  int requiredCuts = 2;     ///< both tails
+  double timeLimit = 600;   ///< [s]
+};
+
+enum class KnotEventKind {
+  Threaded,        ///< the suture went through both eyelets
+  Unthreaded,      ///< it left an eyelet
+  ThrowTied,       ///< the number of throws grew (detail: the new throw)
+  ThrowUndone,     ///< it fell
+  KnotClass,       ///< the knot's class changed
+  LoopFormed,      ///< an accidental loop appeared
+  Tightened,       ///< the knot became tight
+  AirKnot,         ///< tightened away from the ring
+  Seated,          ///< tightened at the ring
+  CutBeforeTied,   ///< the scissors cut the suture before the knot was tied (a fault)
+  TailCut,         ///< a tail cut after the knot was tied
+  ThreadBroken,    ///< a rupture by tension
+  Completed,
+  TimedOut,
+};
+const char* knotEventName(KnotEventKind k);
+
+struct KnotEvent {
+  double time = 0;  ///< [s]
+  KnotEventKind kind = KnotEventKind::Threaded;
+  std::string detail;
+};
+
+class KnotProgress {
+ public:
+  explicit KnotProgress(const KnotRules& rules = {}) : rules_(rules) {}
+
+  // One observation, in time order; returns the events it caused (also kept in events()).
+  std::vector<KnotEvent> update(const KnotObservation& o);
+
+  KnotPhase phase() const { return phase_; }
+  bool complete() const { return phase_ == KnotPhase::Complete; }
+  const std::vector<KnotEvent>& events() const { return events_; }
+  // The last observation's knot: throws, class, loops, tightness, ring distance.
+  const engine::SurgicalKnotReport& knot() const { return knot_; }
+  bool threaded() const { return threaded_; }
+  bool tight() const { return tight_; }
+  bool airKnot() const { return airKnot_; }  ///< the knot was last tightened away from the ring
+  int loopsFormed() const { return loopsFormed_; }
+  int tailCuts() const { return tailCuts_; }
+  int cutsBeforeTied() const { return cutsBeforeTied_; }
+  int ruptures() const { return ruptures_; }
+  double completionTime() const { return completionTime_; }  ///< [s], when Complete
+  const KnotRules& rules() const { return rules_; }
+
+  // The knot of `report` meets the rules: the throw count, the first a double throw if required,
+  // each single throw after it opposite-handed to the one before (a surgeon's or square knot).
+  bool knotIsRight(const engine::SurgicalKnotReport& report) const;
+
+ private:
+  void emit(std::vector<KnotEvent>& out, double t, KnotEventKind k, std::string detail = {});
+
+  KnotRules rules_;
+  KnotPhase phase_ = KnotPhase::Threading;
+  engine::SurgicalKnotReport knot_;
+  std::vector<KnotEvent> events_;
+  bool threaded_ = false, tight_ = false, airKnot_ = false, tied_ = false;
+  std::size_t throwCount_ = 0;
+  engine::SurgicalKnotClass class_ = engine::SurgicalKnotClass::None;
+  std::size_t loopCount_ = 0;
+  int loopsFormed_ = 0;
+  int cuts_ = 0, tailCuts_ = 0, cutsBeforeTied_ = 0, ruptures_ = 0;
+  double completionTime_ = 0;
+};
+
+}  // namespace exercises
