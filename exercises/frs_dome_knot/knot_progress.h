@@ -35,9 +35,10 @@ const char* knotPhaseName(KnotPhase p);
 struct KnotRules {
   int requiredThrows = 3;  ///< FRS: a surgeon's knot (a double throw, then a single) and one more throw
   bool firstThrowDouble = true;  ///< the first throw must be a double throw (surgeon's knot)
-  // Tight: knot radius over thread radius at most this (a loose throw is ten times wider or more;
-  // a knot pulled down on itself measures 4-8, README "Knot topology").
-  double maxTightness = 12;
+  // Tight: knot radius over thread radius at most this. Three throws with touching strands
+  // measure 11.1, the same drawn loose (0.25 mm wrap radius, 2 mm between throws) 28.1
+  // (tests/exercises/frs_dome_knot/knot_progress_test.cpp); 16 is between them.
+  double maxTightness = 16;
   int requiredCuts = 2;     ///< both tails
   double timeLimit = 600;   ///< [s]
 };

@@ -1,0 +1,217 @@
+#include "exercises/frs_dome_knot/knot_progress.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/topology/knot_curves.h"
+#include "exercises/frs_dome_knot/knot_observer.h"
+
+namespace exercises {
+namespace {
+
+using engine::SurgicalKnotClass;
+using engine::Vec3;
+
+// Constructed threads through a ring (engine/topology/knot_curves.h). The ring is the knot ring
+// and both eyelets (the bight passes through it once), or eyelet 1 is moved 10 cm away along its
+// axis (the suture is not through it). A second eyelet beside the ring is no good here: a tight
+// knot sits 0.3 mm above the ring, inside any wider or shifted circle's disk.
+struct KnotScene {
+  engine::SurgicalKnotCurves curves;
+  KnotRings rings;
+};
+
+KnotScene setup(const engine::SurgicalKnotDef& def, bool secondEyeletThreaded = true) {
+  KnotScene s;
+  s.curves = engine::surgicalKnot(def);
+  const Vec3 center(0, 0, -def.postHeight - def.ringRadius);
+  s.rings.eyelets[0] = s.curves.ring;
+  s.rings.knotRing = s.curves.ring;
+  s.rings.eyelets[1] = secondEyeletThreaded ? s.curves.ring
+                                             : circlePolyline(center + Vec3(0.1, 0, 0), Vec3::UnitX(), def.ringRadius, 48);
+  return s;
+}
+
+// A knot tied tight on the ring: strands touching (wrap radius = the 0.125 mm thread radius),
+// 1 mm pitch, throws 0.3 mm apart, 0.3 mm above the ring.
+engine::SurgicalKnotDef tightKnot(std::vector<engine::ThrowDef> throws) {
+  engine::SurgicalKnotDef d;
+  d.throws = std::move(throws);
+  d.wrapRadius = 1.25e-4;
+  d.pitch = 1.0e-3;
+  d.throwGap = 0.3e-3;
+  d.postHeight = 0.3e-3;
+  return d;
+}
+
+const std::vector<engine::ThrowDef> kSurgeons = {{2, true}, {1, false}, {1, true}};
+
+KnotObservation observe(const KnotScene& s, double time, int cuts = 0) {
+  const SutureView v = observeSuture({s.curves.thread}, s.rings, engine::SurgicalKnotOptions{});
+  KnotObservation o;
+  o.time = time;
+  o.eyeletLinking = v.eyeletLinking;
+  o.knot = v.knot;
+  o.cuts = cuts;
+  return o;
+}
+
+// The straight suture through both rings before any throw: along x through the ring's centre.
+KnotObservation straightThrough(const KnotScene& s, double time) {
+  KnotObservation o;
+  o.time = time;
+  std::vector<Vec3> line;
+  const Vec3 c = 0.5 * (s.curves.ring[0] + s.curves.ring[s.curves.ring.size() / 2]);
+  for (int i = 0; i <= 60; ++i) line.push_back(c + Vec3(-0.075 + 0.0025 * i, 0, 0));
+  const SutureView v = observeSuture({line}, s.rings, engine::SurgicalKnotOptions{});
+  o.eyeletLinking = v.eyeletLinking;
+  o.knot = v.knot;
+  return o;
+}
+
+int count(const std::vector<KnotEvent>& events, KnotEventKind k) {
+  int n = 0;
+  for (const KnotEvent& e : events) n += e.kind == k ? 1 : 0;
+  return n;
+}
+
+// Measured on these curves (Release): the tight surgeon's knot 11.1 thread radii wide (knot
+// radius 1.39 mm) 0.36 mm from the ring; the loose one (knot_curves defaults: 0.25 mm wrap radius,
+// 1.5 mm pitch, 2 mm between throws) 28.1; the same tight knot 6 mm above the ring 6.01 mm from it.
+TEST(KnotProgress, SurgeonsKnotSeatedThenBothTailsCutCompletes) {
+  const KnotScene s = setup(tightKnot(kSurgeons));
+  KnotProgress p;
+  EXPECT_EQ(p.phase(), KnotPhase::Threading);
+
+  std::vector<KnotEvent> e = p.update(straightThrough(s, 1.0));
+  EXPECT_EQ(p.phase(), KnotPhase::Threaded);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].kind, KnotEventKind::Threaded);
+
+  const KnotObservation tied = observe(s, 2.0);
+  EXPECT_EQ(std::abs(tied.eyeletLinking[0]), 1);
+  EXPECT_NEAR(tied.knot.tightness, 11.1, 0.1);
+  EXPECT_LT(tied.knot.ringDistance, 0.5e-3);
+  e = p.update(tied);
+  EXPECT_EQ(p.phase(), KnotPhase::Tied);
+  EXPECT_EQ(count(e, KnotEventKind::ThrowTied), 3);
+  EXPECT_EQ(count(e, KnotEventKind::KnotClass), 1);
+  EXPECT_EQ(count(e, KnotEventKind::Tightened), 1);
+  EXPECT_EQ(count(e, KnotEventKind::Seated), 1);
+  EXPECT_EQ(count(e, KnotEventKind::AirKnot), 0);
+  EXPECT_NE(e[0].detail.find("double right-handed"), std::string::npos) << e[0].detail;
+  EXPECT_FALSE(p.airKnot());
+  EXPECT_EQ(p.knot().knotClass, SurgicalKnotClass::Surgeons);
+
+  e = p.update(observe(s, 3.0, 1));
+  EXPECT_EQ(p.phase(), KnotPhase::Tied);
+  EXPECT_EQ(count(e, KnotEventKind::TailCut), 1);
+  e = p.update(observe(s, 4.0, 2));
+  EXPECT_EQ(p.phase(), KnotPhase::Complete);
+  EXPECT_EQ(count(e, KnotEventKind::Completed), 1);
+  EXPECT_DOUBLE_EQ(p.completionTime(), 4.0);
+  EXPECT_EQ(p.tailCuts(), 2);
+  EXPECT_EQ(p.cutsBeforeTied(), 0);
+  // Complete is final: a later observation changes nothing.
+  EXPECT_TRUE(p.update(observe(s, 5.0, 3)).empty());
+}
+
+// The same throws drawn loose are a surgeon's knot but not tight: not tied, so a cut is a fault.
+TEST(KnotProgress, LooseKnotIsNotTiedAndACutIsAFault) {
+  engine::SurgicalKnotDef loose;
+  loose.throws = kSurgeons;
+  const KnotScene s = setup(loose);
+  KnotProgress p;
+  const KnotObservation o = observe(s, 1.0);
+  EXPECT_EQ(o.knot.knotClass, SurgicalKnotClass::Surgeons);
+  EXPECT_NEAR(o.knot.tightness, 28.1, 0.1);
+  p.update(o);
+  EXPECT_EQ(p.phase(), KnotPhase::Throwing);
+  EXPECT_FALSE(p.tight());
+  const std::vector<KnotEvent> e = p.update(observe(s, 2.0, 1));
+  EXPECT_EQ(count(e, KnotEventKind::CutBeforeTied), 1);
+  EXPECT_EQ(p.cutsBeforeTied(), 1);
+  EXPECT_EQ(p.tailCuts(), 0);
+}
+
+// Two throws of one hand in a row make a granny knot, which is never the required knot.
+TEST(KnotProgress, GrannyKnotIsNeverTied) {
+  const KnotScene s = setup(tightKnot({{2, true}, {1, true}, {1, true}}));
+  KnotProgress p;
+  p.update(observe(s, 1.0));
+  EXPECT_EQ(p.knot().knotClass, SurgicalKnotClass::Granny);
+  EXPECT_TRUE(p.tight());
+  EXPECT_EQ(p.phase(), KnotPhase::Throwing);
+  p.update(observe(s, 2.0, 2));
+  EXPECT_EQ(p.phase(), KnotPhase::Throwing);
+  EXPECT_EQ(p.cutsBeforeTied(), 2);
+}
+
+// Tightened 6 mm above the ring (the analyser's air-knot distance is 10 thread radii, 1.25 mm).
+TEST(KnotProgress, KnotTightenedAwayFromTheRingIsAnAirKnot) {
+  engine::SurgicalKnotDef d = tightKnot(kSurgeons);
+  d.postHeight = 6e-3;
+  const KnotScene s = setup(d);
+  KnotProgress p;
+  const KnotObservation o = observe(s, 1.0);
+  EXPECT_NEAR(o.knot.ringDistance, 6.0e-3, 0.1e-3);
+  const std::vector<KnotEvent> e = p.update(o);
+  EXPECT_EQ(count(e, KnotEventKind::AirKnot), 1);
+  EXPECT_EQ(count(e, KnotEventKind::Seated), 0);
+  EXPECT_TRUE(p.airKnot());
+  // Still the right knot, tight: it can be completed, with the air knot's penalty in the score.
+  EXPECT_EQ(p.phase(), KnotPhase::Tied);
+}
+
+TEST(KnotProgress, CurlInATailIsAnAccidentalLoop) {
+  engine::SurgicalKnotDef d = tightKnot(kSurgeons);
+  d.loopRadius = 3e-3;
+  const KnotScene s = setup(d);
+  KnotProgress p;
+  const std::vector<KnotEvent> e = p.update(observe(s, 1.0));
+  EXPECT_EQ(count(e, KnotEventKind::LoopFormed), 1);
+  EXPECT_EQ(p.loopsFormed(), 1);
+  // The loop is outside the throws: the knot itself is still read right.
+  EXPECT_EQ(p.phase(), KnotPhase::Tied);
+}
+
+// Through one eyelet only: threading, whatever the knot.
+TEST(KnotProgress, SutureOutOfAnEyeletIsNotThreaded) {
+  const KnotScene s = setup(tightKnot(kSurgeons), false);
+  KnotProgress p;
+  const KnotObservation o = observe(s, 1.0);
+  EXPECT_EQ(std::abs(o.eyeletLinking[0]), 1);
+  EXPECT_EQ(o.eyeletLinking[1], 0);
+  p.update(o);
+  EXPECT_EQ(p.phase(), KnotPhase::Threading);
+  EXPECT_FALSE(p.threaded());
+}
+
+TEST(KnotProgress, TimeLimitEndsAnUnfinishedTask) {
+  const KnotScene s = setup(tightKnot(kSurgeons));
+  KnotRules rules;
+  rules.timeLimit = 10;
+  KnotProgress p(rules);
+  p.update(observe(s, 9.95));
+  EXPECT_EQ(p.phase(), KnotPhase::Tied);
+  const std::vector<KnotEvent> e = p.update(observe(s, 10.0));
+  EXPECT_EQ(p.phase(), KnotPhase::TimedOut);
+  EXPECT_EQ(count(e, KnotEventKind::TimedOut), 1);
+  EXPECT_TRUE(p.update(observe(s, 10.05, 2)).empty());
+  EXPECT_FALSE(p.complete());
+}
+
+TEST(KnotProgress, RuptureIsReportedOnce) {
+  const KnotScene s = setup(tightKnot(kSurgeons));
+  KnotProgress p;
+  KnotObservation o = observe(s, 1.0);
+  o.ruptures = 1;
+  EXPECT_EQ(count(p.update(o), KnotEventKind::ThreadBroken), 1);
+  o.time = 1.05;
+  EXPECT_EQ(count(p.update(o), KnotEventKind::ThreadBroken), 0);
+  EXPECT_EQ(p.ruptures(), 1);
+}
+
+}  // namespace
+}  // namespace exercises
