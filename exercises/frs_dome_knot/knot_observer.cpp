@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/topology/knot_diagram.h"
 #include "engine/topology/writhe.h"
 
 namespace exercises {
@@ -48,11 +47,13 @@ SutureView observeSuture(const std::vector<std::vector<engine::Vec3>>& pieces, c
   double bestLength = -1;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     if (pieces[i].size() < 2) continue;
-    const engine::ClosedCurve closed = engine::closeAtInfinity(pieces[i]);
     std::array<int, 2> lk{};
     int linked = 0;
     for (int e = 0; e < 2; ++e) {
-      lk[e] = static_cast<int>(std::lround(engine::gaussLinkingIntegral(closed.points, true, rings.eyelets[e], true)));
+      // The open thread's Gauss integral with the ring: +-1 less the solid angle the ring subtends
+      // from the ends over 4 pi (0.6% for a 3 mm ring 2 cm away). The closure at infinity would
+      // be exact, but its radial rays from the centroid cross an eyelet when a tail folds back.
+      lk[e] = static_cast<int>(std::lround(engine::gaussLinkingIntegral(pieces[i], false, rings.eyelets[e], true)));
       linked += lk[e] != 0 ? 1 : 0;
     }
     const double length = polylineLength(pieces[i]);

@@ -1,6 +1,7 @@
 #pragma once
 // From the thread's geometry to a KnotObservation: which thread piece is the suture, how it passes
-// through the eyelets (linking numbers of its closure at infinity with each ring's centreline) and
+// through the eyelets (the rounded Gauss linking integral of the open thread with each ring's
+// centreline) and
 // its knot (engine/topology/surgical_knot.h) read against the ring between the two eyelets.
 
 #include <array>

@@ -16,7 +16,7 @@ namespace exercises {
 // constructed curves).
 struct KnotObservation {
   double time = 0;                          ///< [s]
-  std::array<int, 2> eyeletLinking{0, 0};   ///< linking number of the closed suture with each eyelet
+  std::array<int, 2> eyeletLinking{0, 0};   ///< rounded linking of the suture with each eyelet
   engine::SurgicalKnotReport knot;          ///< of the suture, with the ring between the eyelets
   int ruptures = 0;                         ///< thread breaks by tension so far (not cuts)
   int cuts = 0;                             ///< scissors cuts so far

@@ -297,9 +297,10 @@ TEST_F(cli_binary, ValidateExerciseConfig) {
   const Result badTraj = run("validate '" + (dir_ / "bad-traj.yaml").string() + "'");
   EXPECT_EQ(badTraj.status, 2);
   EXPECT_NE(badTraj.err.find("bad-traj.yaml:2:12: keyframes[0].time must be a number"), std::string::npos) << badTraj.err;
-  const Result runIt = run("run frs-dome-knot --headless");
+  // run reads an exercise config as validate does.
+  const Result runIt = run("run " + bad + " --headless");
   EXPECT_EQ(runIt.status, 2);
-  EXPECT_NE(runIt.err.find("is an exercise config; exercises cannot run yet"), std::string::npos) << runIt.err;
+  EXPECT_EQ(runIt.err.rfind(bad + ":4:21: unknown eyelet 'middle'", 0), 0u) << runIt.err;
   EXPECT_EQ(lineCount(runIt.err), 1) << runIt.err;
 }
 

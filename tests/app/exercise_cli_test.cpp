@@ -1,0 +1,172 @@
+// The FRS dome knot exercise through the executable: runs, recordings and their replays, bad input.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "exercises/recording.h"
+#include "tests/app/process.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_process::readFile;
+using testing_process::Result;
+
+class exercise_cli : public testing::Test {
+ protected:
+  void SetUp() override {
+    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("suturesim-exercise-" + std::to_string(::getpid()) + "-" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Result run(const std::string& args) const {
+    return testing_process::run(std::string("'") + SUTURESIM_BINARY + "' " + args, dir_);
+  }
+  // A file in the test's directory, quoted for the shell.
+  std::string path(const std::string& name) const {
+    std::string quoted = "'";
+    quoted += (dir_ / name).string();
+    quoted += "'";
+    return quoted;
+  }
+  fs::path dir_;
+};
+
+int lineCount(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+// The instruments at rest for 1.2 s (the thread settles in the eyelets): a recording whose state
+// hashes the replay reproduces, with the same exercise state; cut short, --verify fails.
+TEST_F(exercise_cli, RestingRecordingReplays) {
+  const Result r = run("run frs-dome-knot --headless --duration 1.2 --record " + path("a.rec") + " --report " +
+                       path("a.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("exercise: threaded, through both eyelets, knot none (0 throws)"), std::string::npos) << r.out;
+  const Result ok = run("replay " + path("a.rec") + " --verify --report " + path("b.json"));
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("replay: 1200 steps (t = 1.200 s), 2 of 2 state hashes match"), std::string::npos) << ok.out;
+  // Run and replay report the same exercise state.
+  const auto exerciseOf = [](const std::string& json) {
+    const std::size_t at = json.find("\"exercise\"");
+    return at == std::string::npos ? std::string() : json.substr(at, json.find("\"failure\"") - at);
+  };
+  const std::string a = exerciseOf(readFile(dir_ / "a.json"));
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, exerciseOf(readFile(dir_ / "b.json")));
+  EXPECT_NE(a.find("\"phase\": \"threaded\""), std::string::npos) << a;
+
+  // Cut inside the last chunk: the first second replays and matches, --verify fails; cut in
+  // the header: nothing to replay, exit 2.
+  const std::string bytes = readFile(dir_ / "a.rec");
+  ASSERT_GT(bytes.size(), 200u);
+  std::ofstream(dir_ / "cut.rec", std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() - 200));
+  const Result cut = run("replay " + path("cut.rec") + " --verify");
+  EXPECT_EQ(cut.status, 1);
+  EXPECT_NE(cut.out.find("1000 steps (t = 1.000 s), 1 of 1 state hashes match"), std::string::npos) << cut.out;
+  EXPECT_NE(cut.err.find("valid up to step 1000 (t = 1.000 s)"), std::string::npos) << cut.err;
+  std::ofstream(dir_ / "head.rec", std::ios::binary).write(bytes.data(), 40);
+  const Result head = run("replay " + path("head.rec") + " --verify");
+  EXPECT_EQ(head.status, 2);
+  EXPECT_NE(head.err.find("head.rec: byte"), std::string::npos) << head.err;
+}
+
+// The shipped recording (assets/trajectories/frs-dome-knot-attempt.yaml, its first 3 s) replays
+// with every hash, and its report holds what the physics did (measured when it was recorded): the
+// left driver grasps the left tail once, carrying it pulls the free thread out of the eyelets at
+// 1.2 s, no throw, peak tension 16.9 mN (a 15 cm, 0.25 mm thread weighs 7 mN: no knot pulled).
+TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
+  const std::string rec = "assets/recordings/frs-dome-knot-attempt.rec";
+  const Result r = run("replay " + rec + " --headless --verify --report " + path("r.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("replay: 3000 steps (t = 3.000 s), 3 of 3 state hashes match"), std::string::npos) << r.out;
+  const std::string json = readFile(dir_ / "r.json");
+  for (const char* fragment :
+       {"\"phase\": \"threading\"", "\"threaded\": false", "\"class\": \"none\"", "\"complete\": false",
+        "\"grasps\": {\"left_driver\": 1, \"right_driver\": 0, \"scissors\": 0}", "\"kind\": \"unthreaded\"",
+        "\"total\": 0,", "\"breakages\": 0", "\"diverged_steps\": 0"})
+    EXPECT_NE(json.find(fragment), std::string::npos) << fragment << "\n" << json.substr(0, 4000);
+  const auto number = [&](const std::string& key) {
+    const std::size_t at = json.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
+  };
+  // The events in order: threaded at the first observation, out of the eyelets at 1.2 s.
+  const std::size_t threaded = json.find("{\"time\": 0.05"), out = json.find("\"kind\": \"unthreaded\"");
+  ASSERT_NE(threaded, std::string::npos);
+  ASSERT_NE(out, std::string::npos);
+  EXPECT_NEAR(std::stod(json.substr(json.rfind("\"time\": ", out) + 8)), 1.2, 1e-9);
+  // The peak tension and the left driver's tip path are the recorded session's (a replay is
+  // exact: equal to all digits printed when recorded).
+  EXPECT_NEAR(number("max_tension"), 0.016886, 1e-6);
+  const std::string pathKey = "\"path_length\": {\"left_driver\": ";
+  const std::size_t path = json.find(pathKey);
+  ASSERT_NE(path, std::string::npos);
+  EXPECT_NEAR(std::stod(json.substr(path + pathKey.size())), 0.28635, 1e-5);
+}
+
+// One target frame changed while the left driver holds the thread (step 800 of the shipped
+// recording, 1 mm higher): the thread moves differently, the hash after the first second differs,
+// and --verify names that step.
+TEST_F(exercise_cli, OneChangedFrameChangesTheHash) {
+  exercises::Recording rec = *exercises::readRecordingFile("assets/recordings/frs-dome-knot-attempt.rec").recording;
+  {
+    exercises::RecordingWriter w((dir_ / "changed.rec").string(), rec.header);
+    for (std::size_t i = 0; i < rec.steps.size(); ++i) {
+      exercises::InstrumentTargets t = rec.steps[i];
+      if (i == 800) t[0].position.z() += 1e-3;
+      const std::size_t chunk = i / 1000;
+      w.addStep(t, [&] { return rec.hashes[chunk].hash; });
+    }
+    ASSERT_TRUE(w.finish(rec.hashes.back().hash)) << w.error();
+  }
+  const Result changed = run("replay " + path("changed.rec") + " --verify");
+  EXPECT_EQ(changed.status, 1);
+  EXPECT_NE(changed.err.find("replay diverged at step 1000 (t = 1.000 s)"), std::string::npos) << changed.err;
+  EXPECT_EQ(lineCount(changed.err), 1) << changed.err;
+}
+
+// replay --video renders the exercise headless as run --video does: round(T fps) frames.
+TEST_F(exercise_cli, ReplayWritesAVideo) {
+  ASSERT_EQ(run("run frs-dome-knot --headless --duration 0.2 --record " + path("v.rec")).status, 0);
+  const Result v = run("replay " + path("v.rec") + " --verify --video " + path("v.mp4") + " --size 160x96 --fps 10");
+  ASSERT_EQ(v.status, 0) << v.err;
+  EXPECT_NE(v.out.find("video: " + (dir_ / "v.mp4").string() + " (2 frames, 160x96, 10 fps)"), std::string::npos)
+      << v.out;
+  EXPECT_GT(fs::file_size(dir_ / "v.mp4"), 100u);
+}
+
+// Bad input: one line naming the file, line and column (or the recording's byte), exit 2.
+TEST_F(exercise_cli, BadInputIsOneClearLine) {
+  std::ofstream(dir_ / "unknown.yaml") << "keyframes:\n"
+                                          "  - {time: 0, instrument: needle_holder, position: [0, 0, 0.1],\n"
+                                          "     orientation: {axis: [0, 0, 1], angle: 0}, jaw: 0.6}\n";
+  const Result unknown = run("run frs-dome-knot --headless --script " + path("unknown.yaml"));
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("unknown.yaml:2:27: unknown keyframes[0].instrument 'needle_holder'"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("needle_holder"), std::string::npos) << unknown.err;
+  EXPECT_EQ(lineCount(unknown.err), 1) << unknown.err;
+
+  const Result field = run("run frs-dome-knot --headless --set thread.lenght=0.1");
+  EXPECT_EQ(field.status, 2);
+  EXPECT_NE(field.err.find("'thread' has no key 'lenght' (did you mean 'length'?)"), std::string::npos) << field.err;
+
+  const Result type = run("run frs-dome-knot --headless --set time_limit=soon");
+  EXPECT_EQ(type.status, 2);
+  EXPECT_NE(type.err.find("assets/exercises/frs-dome-knot.yaml:10:1: time_limit must be a number, got 'soon'"),
+            std::string::npos)
+      << type.err;
+}
+
+}  // namespace
+}  // namespace app
