@@ -1,0 +1,71 @@
+#include "exercises/frs_dome_knot/exercise.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/exercises/test_support.h"
+
+namespace exercises {
+namespace {
+
+std::unique_ptr<FrsDomeKnotExercise> create() {
+  const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml");
+  EXPECT_TRUE(load.config) << test::allErrors(load.errors);
+  std::string error;
+  std::unique_ptr<FrsDomeKnotExercise> ex = FrsDomeKnotExercise::create(load.config.value_or(FrsDomeKnotConfig{}), error);
+  EXPECT_TRUE(ex) << error;
+  return ex;
+}
+
+// At rest the suture lies through both eyelets, the instruments stay where they start (2-3 cm
+// above the thread: no contact, no path) and the knot is read every 50 ms.
+TEST(FrsDomeKnotExercise, AtRestTheSutureIsThreaded) {
+  std::unique_ptr<FrsDomeKnotExercise> ex = create();
+  ASSERT_TRUE(ex);
+  const InstrumentTargets rest = ex->restingTargets();
+  for (int i = 0; i < 200; ++i) ex->step(rest);
+  ex->finish();
+  EXPECT_EQ(ex->observations(), 4);
+  EXPECT_EQ(ex->progress().phase(), KnotPhase::Threaded);
+  EXPECT_EQ(ex->suturePiece(), 0);
+  const Metrics m = ex->metrics();
+  EXPECT_EQ(m.steps, 200);
+  for (int i = 0; i < kInstrumentCount; ++i) {
+    EXPECT_EQ(m.pathLength[i], 0.0);
+    EXPECT_EQ(m.contactForceMax[i], 0.0);
+    EXPECT_EQ(m.collisions[i], 0);
+    EXPECT_EQ(m.grasps[i], 0);
+  }
+  // Not complete: no score (FLS/FRS), the time penalty is still counted.
+  const ExerciseScore s = ex->score();
+  EXPECT_FALSE(s.complete);
+  EXPECT_EQ(s.total, 0.0);
+  EXPECT_NEAR(s.metrics.time, 0.2, 1e-12);
+}
+
+// The scissors come down over the right tail 4 cm from the dome axis and close: the engine cuts
+// it (a Cut event, a second thread piece), the metrics count it, and since no knot is tied the
+// state machine counts a cut before the knot. The piece through both eyelets is still the suture.
+TEST(FrsDomeKnotExercise, ScissorsCutBeforeTheKnotIsAFault) {
+  std::unique_ptr<FrsDomeKnotExercise> ex = create();
+  ASSERT_TRUE(ex);
+  InstrumentTargets t = ex->restingTargets();
+  InstrumentTarget& scissors = target(t, Instrument::Scissors);
+  // The blades point down and open across the thread; the thread enters them 4 mm up from the tip.
+  scissors.position = engine::Vec3(0.04, 0, ex->world().threads()[0].nodes()[46].x.z() - 0.004);
+  for (int i = 0; i < 300; ++i) ex->step(t);
+  scissors.jaw = 0;
+  for (int i = 0; i < 200; ++i) ex->step(t);
+  ex->finish();
+  ASSERT_EQ(ex->world().threads().size(), 2u);
+  const Metrics m = ex->metrics();
+  EXPECT_EQ(m.cuts[static_cast<int>(Instrument::Scissors)], 1);
+  EXPECT_GT(m.pathLength[static_cast<int>(Instrument::Scissors)], 0.03);
+  EXPECT_EQ(ex->progress().cutsBeforeTied(), 1);
+  EXPECT_EQ(ex->progress().tailCuts(), 0);
+  EXPECT_EQ(ex->progress().phase(), KnotPhase::Threaded);
+  EXPECT_EQ(ex->suturePiece(), 0);
+  EXPECT_EQ(ex->score().cutBeforeTied, 100.0);
+}
+
+}  // namespace
+}  // namespace exercises
