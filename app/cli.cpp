@@ -88,7 +88,7 @@ std::string usageText() {
          "  run EXERCISE [--script TRAJ.yaml] [--record OUT.rec] [--video OUT.mp4] [--report OUT.json]\n"
          "        run an exercise (a config path, or frs-dome-knot) headless: to the end of its\n"
          "        script plus 0.5 s, else to its time limit; the report adds its phase, knot,\n"
-         "        completion and score (the exercise window is not built yet)\n"
+         "        completion and score; with a display and without --headless, in the window\n"
          "  validate SCENE|EXERCISE|TRAJ [--set key=value ...]\n"
          "        check a scene file, an exercise config (a YAML path, or a shipped exercise:\n"
          "        frs-dome-knot) or a scripted trajectory; print every problem as\n"

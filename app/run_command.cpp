@@ -222,7 +222,7 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
   if (isExercise) cues.tension.warningFraction = exercise->cues.tensionWarning;
 
   const bool window = !options.headless && hasDisplay();
-  if (!isExercise && !options.script.empty() && window) {
+  if (!options.script.empty() && window) {
     err << "suturesim: --script drives headless runs (in the window the devices drive); add --headless\n";
     return kExitBadInput;
   }
@@ -233,13 +233,38 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
       return kExitBadInput;
     }
   }
-  if (window && !isExercise) {
-    const WindowResult w = runWindowSession(*scene, options, cues, out, err);
+  std::string error;
+  std::unique_ptr<exercises::FrsDomeKnotExercise> ex;
+  if (isExercise) {
+    ex = exercises::FrsDomeKnotExercise::create(*exercise, error);
+    if (!ex) {
+      err << "suturesim: " << configFile << ": " << error << "\n";
+      return kExitBadInput;
+    }
+  }
+  if (window) {
+    WindowResult w;
+    if (isExercise) {
+      // The window's physics thread builds the exercise afresh on every reset.
+      WindowSource source;
+      source.name = exercises::kFrsDomeKnotName;
+      source.timeStep = timeStep;
+      source.duration = exercise->timeLimit;
+      source.configFile = configFile;
+      const exercises::FrsDomeKnotConfig config = *exercise;
+      const std::string name = options.scene;
+      source.makeSession = [config, name]() -> std::unique_ptr<Session> {
+        std::string why;
+        return std::make_unique<ExerciseSession>(exercises::FrsDomeKnotExercise::create(config, why), name);
+      };
+      source.focus = ExerciseSession(std::move(ex), options.scene).focus();
+      w = runWindowSession(source, options, cues, out, err);
+      if (!w.opened) ex = exercises::FrsDomeKnotExercise::create(*exercise, error);
+    } else {
+      w = runWindowSession(*scene, options, cues, out, err);
+    }
     if (w.opened) return w.status;
     err << "suturesim: no window (" << w.error << "); running headless\n";
-  } else if (window) {
-    // The window's physics thread (SimulationLoop) steps scenes only so far.
-    err << "suturesim: the exercise window session is not built yet; running headless\n";
   }
   if (options.screenshotAt && *options.screenshotAt > duration + 0.5 * timeStep) {
     err << "suturesim: --at " << *options.screenshotAt << " is after the end of the run (" << duration << " s)\n";
@@ -261,12 +286,6 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     SceneSession session(*scene, cues.tension.warningFraction);
     return runHeadless(session, duration, steps, options, cues, script ? &*script : nullptr, options.scene,
                        std::nullopt, out, err);
-  }
-  std::string error;
-  std::unique_ptr<exercises::FrsDomeKnotExercise> ex = exercises::FrsDomeKnotExercise::create(*exercise, error);
-  if (!ex) {
-    err << "suturesim: " << configFile << ": " << error << "\n";
-    return kExitBadInput;
   }
   ExerciseSession session(std::move(ex), options.scene);
   return runHeadless(session, duration, steps, options, cues, script ? &*script : nullptr, configFile,

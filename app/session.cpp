@@ -38,6 +38,15 @@ void ExerciseSession::finish(RunReport& report) {
   report.setExercise(exercise_->outcome());
 }
 
+std::array<bool, 2> ExerciseSession::holding() const {
+  std::array<bool, 2> h{};
+  for (const Hand hand : {Hand::Left, Hand::Right}) {
+    const int id = exercise_->instruments()[static_cast<int>(instrumentOf(hand))];
+    h[static_cast<int>(hand)] = exercise_->world().instrument(id).grasp.active();
+  }
+  return h;
+}
+
 std::optional<Bounds> ExerciseSession::focus() const {
   const std::vector<engine::ThreadNode>& nodes = exercise_->world().threads().front().nodes();
   Bounds b;

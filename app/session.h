@@ -3,6 +3,7 @@
 // exercise (its engine instruments), behind one interface so that run, replay and the headless
 // video step and report alike.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,6 +33,8 @@ class Session {
   virtual engine::Real timeStep() const = 0;
   // What a headless video's camera frames; nothing for the whole scene.
   virtual std::optional<Bounds> focus() const { return std::nullopt; }
+  // Whether the left and right hands' targets hold the thread now (the window shows it).
+  virtual std::array<bool, 2> holding() const = 0;
 };
 
 class SceneSession : public Session {
@@ -44,6 +47,7 @@ class SceneSession : public Session {
   void finish(RunReport& report) override;
   RunReport makeReport(engine::Real duration) const override { return RunReport(scene_, duration); }
   engine::Real timeStep() const override { return scene_.world.timeStep; }
+  std::array<bool, 2> holding() const override { return {driver_.holding(Hand::Left), driver_.holding(Hand::Right)}; }
 
  private:
   const engine::Scene& scene_;
@@ -65,6 +69,7 @@ class ExerciseSession : public Session {
   // Around the thread as it starts, 3 cm either side and from 1 cm below to 4 cm above it, where
   // the instruments work (the whole dome is 18 cm wide).
   std::optional<Bounds> focus() const override;
+  std::array<bool, 2> holding() const override;
   const exercises::FrsDomeKnotExercise& exercise() const { return *exercise_; }
 
  private:

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "app/render/color_cues.h"
+
 namespace app {
 namespace {
 
@@ -18,19 +20,26 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 }  // namespace
 
 SimulationLoop::SimulationLoop(const engine::Scene& scene, std::optional<double> stopAt)
-    : scene_(scene), stopAt_(stopAt) {
+    : scene_(scene), reportDuration_(stopAt.value_or(scene.duration)), stopAt_(stopAt) {
+  // The scene's thread ends held by the TargetDriver, with the default tension cue for metrics.
+  makeSession_ = [this] { return std::make_unique<SceneSession>(scene_, ColorCues{}.tension.warningFraction); };
+  rebuild();
+}
+
+SimulationLoop::SimulationLoop(SessionFactory makeSession, double reportDuration, std::optional<double> stopAt)
+    : makeSession_(std::move(makeSession)), reportDuration_(stopAt.value_or(reportDuration)), stopAt_(stopAt) {
   rebuild();
 }
 
 SimulationLoop::~SimulationLoop() { stop(); }
 
 void SimulationLoop::rebuild() {
-  world_ = std::make_unique<engine::World>(scene_.world);
-  for (const engine::ThreadDef& t : scene_.threads) world_->createThread(t);
-  for (const engine::Shape& s : scene_.shapes) world_->addShape(s);
-  driver_ = std::make_unique<TargetDriver>(*world_);
-  report_ = std::make_unique<RunReport>(scene_, stopAt_.value_or(scene_.duration));
-  initialTargets_ = driver_->initialTargets(*world_);
+  session_ = makeSession_();
+  report_ = std::make_unique<RunReport>(session_->makeReport(reportDuration_));
+  reportDone_ = false;
+  restTargets_ = session_->restingTargets();
+  for (const Hand h : {Hand::Left, Hand::Right})
+    initialTargets_[static_cast<int>(h)] = restTargets_[static_cast<int>(instrumentOf(h))];
   {
     std::lock_guard lock(targetMutex_);
     targets_ = initialTargets_;
@@ -45,7 +54,7 @@ void SimulationLoop::rebuild() {
 }
 
 void SimulationLoop::startRecorder() {
-  recordHeader_.initialStateHash = world_->stateHash();
+  recordHeader_.initialStateHash = world().stateHash();
   recorder_ = std::make_unique<exercises::RecordingWriter>(recordPath_, recordHeader_);
   if (!recorder_->error().empty()) recordError_ = recorder_->error();
 }
@@ -59,7 +68,7 @@ std::string SimulationLoop::record(const std::string& path, const exercises::Rec
 
 std::string SimulationLoop::finishRecording() {
   if (!recorder_) return {};
-  if (recordError_.empty() && !recorder_->finish(world_->stateHash())) recordError_ = recorder_->error();
+  if (recordError_.empty() && !recorder_->finish(world().stateHash())) recordError_ = recorder_->error();
   return recordError_;
 }
 
@@ -72,6 +81,10 @@ void SimulationLoop::start() {
 void SimulationLoop::stop() {
   running_ = false;
   if (thread_.joinable()) thread_.join();
+  if (!reportDone_) {
+    session_->finish(*report_);
+    reportDone_ = true;
+  }
 }
 
 void SimulationLoop::setTargets(const TargetPair& targets) {
@@ -103,18 +116,19 @@ void SimulationLoop::stepOnce() {
     std::lock_guard lock(targetMutex_);
     targets = targets_;
   }
-  driver_->apply(targets, *world_);
+  // The hands drive the needle drivers; the scissors stay at rest.
+  exercises::InstrumentTargets all = restTargets_;
+  for (const Hand h : {Hand::Left, Hand::Right})
+    all[static_cast<int>(instrumentOf(h))] = targets[static_cast<int>(h)];
   const auto start = Clock::now();
-  const engine::StepReport step = world_->step();
+  const engine::StepReport step = session_->step(all);
   lastStepMs_ = 1e3 * seconds(Clock::now() - start);
-  driver_->afterStep(*world_);
-  report_->addStep(step, world_->breakEvents(), lastStepMs_);
-  if (recorder_ && recordError_.empty() &&
-      !recorder_->addStep(instrumentTargets(targets), [this] { return world_->stateHash(); }))
+  report_->addStep(step, world().breakEvents(), lastStepMs_);
+  if (recorder_ && recordError_.empty() && !recorder_->addStep(all, [this] { return world().stateHash(); }))
     recordError_ = recorder_->error();
   {
     std::lock_guard lock(targetMutex_);
-    holding_ = {driver_->holding(Hand::Left), driver_->holding(Hand::Right)};
+    holding_ = session_->holding();
   }
   back_.lastStep = step;
   if (step.diverged || step.nanCount > 0 || step.solverFailed) {
@@ -127,7 +141,7 @@ void SimulationLoop::stepOnce() {
 void SimulationLoop::publish() {
   const engine::StepReport last = back_.lastStep;
   const int breaks = static_cast<int>(report_->breaks().size());
-  back_ = takeSnapshot(*world_);
+  back_ = takeSnapshot(world());
   back_.lastStep = last;
   back_.stepMs = lastStepMs_;
   back_.breaks = breaks;
@@ -137,7 +151,7 @@ void SimulationLoop::publish() {
 }
 
 void SimulationLoop::run() {
-  const double h = world_->def().timeStep;
+  const double h = world().def().timeStep;
   auto last = Clock::now(), lastPublish = last, windowStart = last;
   double owed = 0;  // simulated time the wall clock asks for [s]
   std::int64_t windowSteps = 0;
@@ -151,7 +165,7 @@ void SimulationLoop::run() {
     const auto now = Clock::now();
     const double wall = seconds(now - last);
     last = now;
-    const bool atEnd = stopAt_ && world_->time() >= *stopAt_ - 0.5 * h;
+    const bool atEnd = stopAt_ && world().time() >= *stopAt_ - 0.5 * h;
     int steps = 0;
     if (!paused_ && !atEnd) {
       owed = std::min(owed + wall * speed_, kMaxLag);
@@ -162,7 +176,7 @@ void SimulationLoop::run() {
         owed -= h;
         ++steps;
         windowStepMs += lastStepMs_;
-        if (stopAt_ && world_->time() >= *stopAt_ - 0.5 * h) break;
+        if (stopAt_ && world().time() >= *stopAt_ - 0.5 * h) break;
       }
     } else {
       owed = 0;

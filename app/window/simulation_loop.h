@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "app/input/targets.h"
 #include "app/render/snapshot.h"
 #include "app/run_report.h"
+#include "app/session.h"
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
 #include "exercises/recording.h"
@@ -28,8 +30,13 @@ struct LoopStats {
 
 class SimulationLoop {
  public:
+  // Builds the session to step (again on every reset).
+  using SessionFactory = std::function<std::unique_ptr<Session>()>;
+
   // stopAt: pause when the simulated time reaches it (the --duration of a window session).
   SimulationLoop(const engine::Scene& scene, std::optional<double> stopAt);
+  // Any session, an exercise's for instance; reportDuration: the report's nominal duration [s].
+  SimulationLoop(SessionFactory makeSession, double reportDuration, std::optional<double> stopAt);
   ~SimulationLoop();
   SimulationLoop(const SimulationLoop&) = delete;
   SimulationLoop& operator=(const SimulationLoop&) = delete;
@@ -61,7 +68,8 @@ class SimulationLoop {
   // returns whether it did.
   bool latest(WorldSnapshot& out);
   LoopStats stats() const;
-  // The run report of the session since the last reset (call after stop()).
+  // The run report of the session since the last reset (call after stop(), which completes it
+  // with the final state, metrics and, for an exercise, its outcome).
   const RunReport& report() const { return *report_; }
   bool failed() const { return failed_; }
 
@@ -72,12 +80,17 @@ class SimulationLoop {
   void publish();
   void startRecorder();
 
+  const engine::World& world() const { return session_->world(); }
+
   engine::Scene scene_;
+  SessionFactory makeSession_;
+  double reportDuration_ = 0;
   std::optional<double> stopAt_;
-  std::unique_ptr<engine::World> world_;
-  std::unique_ptr<TargetDriver> driver_;
+  std::unique_ptr<Session> session_;
   std::unique_ptr<RunReport> report_;
+  bool reportDone_ = false;
   TargetPair initialTargets_;
+  exercises::InstrumentTargets restTargets_{};  ///< what the hands do not drive (the scissors)
   std::string recordPath_;
   exercises::RecordingHeader recordHeader_;
   std::unique_ptr<exercises::RecordingWriter> recorder_;

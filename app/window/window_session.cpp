@@ -22,6 +22,7 @@
 #include "app/render/renderer.h"
 #include "app/video/ffmpeg_encoder.h"
 #include "app/video/frame_clock.h"
+#include "app/session.h"
 #include "app/window/simulation_loop.h"
 #include "app/window/ui_panel.h"
 
@@ -118,7 +119,18 @@ TargetMarker marker(const InstrumentTarget& t, bool selected, bool holding) {
 
 }  // namespace
 
-WindowResult runWindowSession(const engine::Scene& scene, const CliOptions& options, const ColorCues& initialCues,
+WindowResult runWindowSession(const engine::Scene& scene, const CliOptions& options, const ColorCues& cues,
+                              std::ostream& out, std::ostream& err) {
+  WindowSource source;
+  source.name = scene.name;
+  source.timeStep = scene.world.timeStep;
+  source.duration = scene.duration;
+  source.configFile = options.scene;
+  source.makeSession = [&scene] { return std::make_unique<SceneSession>(scene, ColorCues{}.tension.warningFraction); };
+  return runWindowSession(source, options, cues, out, err);
+}
+
+WindowResult runWindowSession(const WindowSource& source, const CliOptions& options, const ColorCues& initialCues,
                               std::ostream& out, std::ostream& err) {
   WindowResult result;
   glfwSetErrorCallback(onGlfwError);
@@ -131,7 +143,7 @@ WindowResult runWindowSession(const engine::Scene& scene, const CliOptions& opti
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SAMPLES, 4);
-  const std::string title = "SutureSim - " + scene.name;
+  const std::string title = "SutureSim - " + source.name;
   GLFWwindow* window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
   if (!window) {
     result.error = "GLFW: " + glfwErrorText;
@@ -185,13 +197,13 @@ WindowResult runWindowSession(const engine::Scene& scene, const CliOptions& opti
     }
   }
 
-  SimulationLoop loop(scene, options.duration);
+  SimulationLoop loop(source.makeSession, source.duration, options.duration);
   WorldSnapshot snapshot;
   loop.latest(snapshot);
   int fbWidth = 0, fbHeight = 0;
   glfwGetFramebufferSize(window, &fbWidth, &fbHeight);
   const Bounds bounds = sceneBounds(snapshot);
-  OrbitCamera camera = frameBounds(bounds, static_cast<float>(fbWidth) / static_cast<float>(std::max(fbHeight, 1)));
+  OrbitCamera camera = frameBounds(source.focus.value_or(bounds), static_cast<float>(fbWidth) / static_cast<float>(std::max(fbHeight, 1)));
 
   FfmpegEncoder encoder;
   if (!options.video.empty()) {
@@ -211,7 +223,7 @@ WindowResult runWindowSession(const engine::Scene& scene, const CliOptions& opti
   TargetPair targets = loop.initialTargets();
   RenderOptions renderOptions;
   PanelState panel;
-  panel.sceneName = scene.name;
+  panel.sceneName = source.name;
   panel.udpPort = udp.port();
   panel.motion = &motion;
   panel.cues = &cues;
@@ -231,9 +243,9 @@ WindowResult runWindowSession(const engine::Scene& scene, const CliOptions& opti
 
   if (result.status == kExitOk && !options.record.empty()) {
     exercises::RecordingHeader header;
-    header.timeStep = scene.world.timeStep;
+    header.timeStep = source.timeStep;
     header.exercise = options.scene;
-    std::ifstream in(options.scene, std::ios::binary);
+    std::ifstream in(source.configFile, std::ios::binary);
     header.configText.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     header.overrides = options.overrides;
     error = loop.record(options.record, header);

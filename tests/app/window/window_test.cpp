@@ -59,5 +59,32 @@ TEST(window, OpensUnderXvfbDrawsThePanelTakesAScreenshotAndExits) {
   fs::remove_all(dir);
 }
 
+// The FRS dome knot exercise in the window: its engine instruments step in the physics thread,
+// the report written on close has the exercise's state, and the window's recording replays
+// headless through the exercise with every hash matching.
+TEST(window, RunsTheExerciseAndRecordsIt) {
+  ASSERT_TRUE(onPath("xvfb-run") && onPath("Xvfb")) << "xvfb-run / Xvfb not found (tools/setup.sh installs them)";
+  const fs::path dir = fs::temp_directory_path() / ("suturesim-window-exercise-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path report = dir / "report.json", rec = dir / "session.rec";
+  const testing_process::Result r = testing_process::run(
+      "xvfb-run -a -s '-screen 0 1024x768x24' '" + std::string(SUTURESIM_BINARY) +
+          "' run frs-dome-knot --frames 8 --size 320x180 --report '" + report.string() + "' --record '" +
+          rec.string() + "'",
+      fs::current_path());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.err.find("running headless"), std::string::npos) << "the window did not open: " << r.err;
+  EXPECT_NE(r.out.find("exercise: threaded, through both eyelets"), std::string::npos) << r.out;
+  const std::string json = testing_process::readFile(report);
+  EXPECT_NE(json.find("\"exercise\": {"), std::string::npos);
+  EXPECT_NE(json.find("\"name\": \"frs-dome-knot\""), std::string::npos);
+  const testing_process::Result replay = testing_process::run(
+      "'" + std::string(SUTURESIM_BINARY) + "' replay '" + rec.string() + "' --verify", fs::current_path());
+  EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
+  EXPECT_NE(replay.out.find("exercise: threaded"), std::string::npos) << replay.out;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace app
