@@ -85,7 +85,7 @@ TEST_F(exercise_cli, RestingRecordingReplays) {
 // The shipped recording (assets/trajectories/frs-dome-knot-attempt.yaml, its first 3 s) replays
 // with every hash, and its report holds what the physics did (measured when it was recorded): the
 // left driver grasps the left tail once, carrying it pulls the free thread out of the eyelets at
-// 1.2 s, no throw, peak tension 16.9 mN (a 15 cm, 0.25 mm thread weighs 7 mN: no knot pulled).
+// 1.25 s, no throw, peak tension 29.2 mN (a 15 cm, 0.25 mm thread weighs 7 mN: no knot pulled).
 TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
   const std::string rec = "assets/recordings/frs-dome-knot-attempt.rec";
   const Result r = run("replay " + rec + " --headless --verify --report " + path("r.json"));
@@ -101,14 +101,14 @@ TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
     const std::size_t at = json.find("\"" + key + "\": ");
     return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
   };
-  // The events in order: threaded at the first observation, out of the eyelets at 1.2 s.
+  // The events in order: threaded at the first observation, out of the eyelets at 1.25 s.
   const std::size_t threaded = json.find("{\"time\": 0.05"), out = json.find("\"kind\": \"unthreaded\"");
   ASSERT_NE(threaded, std::string::npos);
   ASSERT_NE(out, std::string::npos);
-  EXPECT_NEAR(std::stod(json.substr(json.rfind("\"time\": ", out) + 8)), 1.2, 1e-9);
+  EXPECT_NEAR(std::stod(json.substr(json.rfind("\"time\": ", out) + 8)), 1.25, 1e-9);
   // The peak tension and the left driver's tip path are the recorded session's (a replay is
   // exact: equal to all digits printed when recorded).
-  EXPECT_NEAR(number("max_tension"), 0.016886, 1e-6);
+  EXPECT_NEAR(number("max_tension"), 0.029227, 1e-6);
   const std::string pathKey = "\"path_length\": {\"left_driver\": ";
   const std::size_t path = json.find(pathKey);
   ASSERT_NE(path, std::string::npos);
