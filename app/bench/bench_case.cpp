@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "engine/collision/closest_point.h"
 #include "engine/collision/contact.h"
 #include "engine/math/so3.h"
 #include "engine/scene/materials.h"
+#include "engine/scene/scene.h"
 #include "engine/solver/world.h"
 #include "engine/thread/initial_shape.h"
 #include "engine/topology/knot_invariants.h"
@@ -75,6 +77,12 @@ std::string loadBenchMaterials() {
 
 const engine::Material& benchMaterial(bool paper) { return presets[paper ? 1 : 0]; }
 
+std::string benchSceneFile(const std::string& name) {
+  // The shipped scenes sit beside the materials file the presets came from.
+  const std::string materials = engine::findMaterialsFile("bench");
+  return (std::filesystem::path(materials).parent_path() / "scenes" / name).string();
+}
+
 namespace {
 
 engine::Shape cylinder(Real radius, const Vec3& axis, Real friction) {
@@ -131,16 +139,26 @@ SceneSetup buildScene(const Case& c) {
       s.duration = 0.3;
       break;
     }
-    // A loose overhand knot (size 12 mm, 20 cm of thread) tightened by 1 N on each tail.
-    case SceneKind::Knot:
-      d.length = 0.2;
-      d.centerline = engine::overhandKnotCenterline(Vec3::Zero(), 0.012, d.length, 6 * r);
-      d.loads.push_back({0, Vec3(0, 0, -1), Vec3::Zero(), 0.1, 0});
-      d.loads.push_back({-1, Vec3(0, 0, 1), Vec3::Zero(), 0.1, 0});
-      s.world.gravity.setZero();
-      s.world.solver.dampingMass = 2.0;
-      s.duration = 0.5;
+    // Figure 9, assets/scenes/knot-tighten.yaml itself: the loose overhand knot relaxed for
+    // 0.6 s, then pulled by both ends with a force rising to 10 N over 2 s, held 0.3 s. The
+    // paper's thread, 570 times stiffer in bending, gets the larger knot of its test
+    // (tests/engine/solver/knot_test.cpp).
+    case SceneKind::Knot: {
+      std::vector<std::string> overrides = {"thread.segments=" + std::to_string(c.segments),
+                                            "time_step=" + std::to_string(c.timeStep)};
+      if (c.paperMaterial)
+        overrides.insert(overrides.end(), {"thread.material=paper-vicryl-3-0", "thread.length=0.12",
+                                           "thread.shape={type: overhand_knot, size: 0.012, clearance: 1.2e-3}"});
+      const engine::SceneLoad load = engine::loadScene(benchSceneFile("knot-tighten.yaml"), overrides);
+      if (!load.scene || load.scene->threads.size() != 1) {
+        s.error = load.errors.empty() ? "knot-tighten.yaml: not one thread" : load.errors.front().str();
+        return s;
+      }
+      s.world = load.scene->world;
+      d = load.scene->threads[0];
+      s.duration = load.scene->duration;
       break;
+    }
     // Half a turn over a 2.5 mm rod (an instrument shaft), one end dragged down 15 mm at 1 m/s
     // (less than the 2 cm tails) while 0.2 N holds the other: the thread must slide round the
     // rod, not through it.
@@ -335,9 +353,10 @@ Result runCase(const Case& c, const std::vector<Vec3>* reference) {
   res.c = c;
   const SceneSetup setup = buildScene(c);
   res.c.duration = setup.duration;
-  const std::string invalid = c.scene == SceneKind::Knot && setup.thread.centerline.empty()
-                                  ? "the knot does not fit the thread"
-                                  : engine::validateThreadDef(setup.thread);
+  const std::string invalid = !setup.error.empty() ? setup.error
+                               : c.scene == SceneKind::Knot && setup.thread.centerline.empty()
+                                   ? "the knot does not fit the thread"
+                                   : engine::validateThreadDef(setup.thread);
   if (!invalid.empty()) {
     res.failed = true;
     res.reason = "setup: " + invalid;

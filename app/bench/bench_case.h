@@ -71,8 +71,11 @@ struct SceneSetup {
   engine::ThreadDef thread;
   std::vector<engine::Shape> shapes;
   engine::Real duration = 0;
+  std::string error;  ///< a shipped scene file that did not load
 };
 SceneSetup buildScene(const Case& c);
+// A shipped scene file (assets/scenes/NAME), found beside the bench's materials file.
+std::string benchSceneFile(const std::string& name);
 
 // Pendulum tip positions at these times are compared with the reference.
 const std::vector<engine::Real>& pendulumSampleTimes();

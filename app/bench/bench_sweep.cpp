@@ -37,7 +37,8 @@ std::vector<Case> sweepCases(bool quick) {
     add({SceneKind::Stretch15, {false}, {40}, {4}}, methods, budget, out);
     // The wrap's contact solve costs ~30 ms a step: 20 ms of it show the failures.
     add({SceneKind::CylinderWrap, {false}, {30}, {1}, 0.02}, methods, budget, out);
-    add({SceneKind::Knot, {false, true}, {60}, {1}}, methods, budget, out);
+    // The knot-tightening scene runs 2.9 s: the real thread only (the paper's takes ~8 ms a step).
+    add({SceneKind::Knot, {false}, {80}, {1}}, methods, budget, out);
     add({SceneKind::FastPull, {false}, {60}, {1, 4}}, methods, budget, out);
     return out;
   }
@@ -45,7 +46,8 @@ std::vector<Case> sweepCases(bool quick) {
   add({SceneKind::Stretch5, {false, true}, {20, 40, 80}, {0.25, 1, 4}}, methods, budget, out);
   add({SceneKind::Stretch15, {false, true}, {20, 40, 80}, {0.25, 1, 4}}, methods, budget, out);
   add({SceneKind::CylinderWrap, {false, true}, {30}, {0.5, 1, 2}}, methods, budget, out);
-  add({SceneKind::Knot, {false, true}, {60, 120}, {0.5, 1}}, methods, budget, out);
+  // Issue 3's benchmark: 80 and 160 segments (60, 1 mm, are too coarse: the knot slips at 8.5 N).
+  add({SceneKind::Knot, {false, true}, {80, 160}, {0.5, 1}}, methods, budget, out);
   // Real material only: the inflated 1.5 mm thread bent round the 2.5 mm rod springs back with
   // about E I / R^2 = 110 N and breaks in the first step whatever the method (measured).
   add({SceneKind::FastPull, {false}, {60, 120}, {0.25, 1, 4}}, methods, budget, out);

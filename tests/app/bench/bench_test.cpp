@@ -56,15 +56,12 @@ TEST(bench_bezier, PassesTheStabilityScenesAtRealParameters) {
   }
 }
 
-// And the contact scenes at h = 1 ms (the wrap for 50 ms of its 0.3 s, its contact solve costs
-// ~30 ms a step): no failure, elongation under 1e-4, penetration under the collision radius
-// (measured: wrap 8.9e-5 m, knot 1.17e-4 m, fast pull 8.6e-6 m; radius 1.25e-4 m).
-// The knot scene is left out: with the topology check (the knot must still be the same knot at
-// the end) the bench's 60-segment knot (3.3 mm segments, 13 thread diameters) comes undone in the
-// first steps, for every beam method. It is an open problem of the contact issue, not a pass;
-// see the README and tests/engine/solver/knot_test.cpp for the 0.5 mm case that holds.
+// And the contact scenes at h = 1 ms (the wrap for 50 ms of its 0.3 s): no failure, elongation
+// under 1e-4, penetration under the collision radius, and the knot (assets/scenes/knot-tighten.yaml
+// at 80 segments, 0.75 mm, pulled to 10 N) still the same knot at the end.
 TEST(bench_bezier, PassesTheContactScenesAtRealParameters) {
   for (auto [scene, segments, duration] : {std::tuple{SceneKind::CylinderWrap, 30, 0.05},
+                                           std::tuple{SceneKind::Knot, 80, 0.0},
                                            std::tuple{SceneKind::FastPull, 60, 0.0}}) {
     const Result r = run(scene, "bezier", segments, 1e-3, duration);
     EXPECT_FALSE(r.failed) << sceneName(scene) << ": " << r.reason;
@@ -73,18 +70,16 @@ TEST(bench_bezier, PassesTheContactScenesAtRealParameters) {
   }
 }
 
-// No length constraint: the 15 N stretch lengthens by F / (E A) = 4.37e-2 (measured 4.365e-2),
-// and the knot's curved start, whose segments' Bezier lengths are -25% to +1.5% off their rest
-// lengths, rings (8.7 N in the first step, 1 N on the tails): its segments stretch by 2.4% and
-// the knot comes undone within 0.06 s (measured: `topology` at step 60 of h = 1 ms). Before the
-// contacts' end-of-step projection, penetrations pushed out by velocity fed the ringing until it
-// broke the real thread at step 42.
-TEST(bench_alternatives, NoLengthConstraintStretchesAndLosesTheKnot) {
+// No length constraint: the 15 N stretch lengthens by F / (E A) = 4.37e-2 (measured 4.365e-2).
+// In the knot (assets/scenes/knot-tighten.yaml, 80 segments) the start's segments, laid by arc
+// length, have Bezier lengths off their rest lengths, and only E A pulls them back: in its first
+// 0.1 s (under 0.1 N) a segment is 5.0% off (measured 5.034e-2; the Bezier method 1e-7), and the
+// ringing costs 16 ms a step against 0.47 ms (the full run times out in `suturesim bench`).
+TEST(bench_alternatives, NoLengthConstraintStretchesInTheKnot) {
   EXPECT_GT(run(SceneKind::Stretch15, "no-length").elongation, 4e-2);
-  const Result knot = run(SceneKind::Knot, "no-length", 60, 1e-3, 0.06);
-  EXPECT_TRUE(knot.failed);
-  EXPECT_EQ(knot.reason, "topology");
-  EXPECT_GT(knot.elongation, 1e-2);
+  const Result knot = run(SceneKind::Knot, "no-length", 80, 1e-3, 0.1);
+  EXPECT_FALSE(knot.failed) << knot.reason;
+  EXPECT_GT(knot.elongation, 3e-2);
 }
 
 // Chord-length constraint: it keeps the chords, not the curve the thread is drawn and collides
