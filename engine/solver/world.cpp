@@ -250,50 +250,33 @@ void World::buildRows(Real h) {
   }
 
   // Grasps: three bilateral rows tying the thread point p(u) (the contacts' Bernstein-weight
-  // entries) to the jaw point where it ends the step; the target closes the whole error.
+  // entries) to the jaw point where it ends the step; the target closes the whole error. Swage
+  // attachments: the same three rows, to the swage where the needle ends the step.
   graspRows_.clear();
+  auto attach = [&](const Grasp& g, const Vec3& anchor) {
+    if (!g.active() || !prepared_[g.thread]) return false;
+    const Thread& t = threads_[g.thread];
+    const Vec3 p0 = contactCurve(t, g.segment, cs.polyline).position(g.u);
+    for (int d = 0; d < 3; ++d) {
+      Row row;
+      row.count = curvePointEntries(t, CurveLocation{g.thread, g.segment, g.u}, Vec3::Unit(d), 1, cs.polyline,
+                                    row.entries);
+      rows_.push_back(row);
+      kind.push_back(RowKind::Bilateral);
+      target.push_back((anchor(d) - p0(d)) / h);
+      reg.push_back(0);
+      friction.push_back(0);
+      warm.push_back(0);
+    }
+    return true;
+  };
   for (const auto& [id, s] : instruments_) {
-    const Grasp& g = s.grasp;
-    if (!g.active() || !prepared_[g.thread]) continue;
-    const Thread& t = threads_[g.thread];
-    const Vec3 p0 = contactCurve(t, g.segment, cs.polyline).position(g.u);
     const InstrumentPose& end = nextPose_.at(id);
-    const Vec3 anchor = end.tip + end.orientation * g.anchor;
-    for (int d = 0; d < 3; ++d) {
-      Row row;
-      row.count = curvePointEntries(t, CurveLocation{g.thread, g.segment, g.u}, Vec3::Unit(d), 1, cs.polyline,
-                                    row.entries);
-      rows_.push_back(row);
-      kind.push_back(RowKind::Bilateral);
-      target.push_back((anchor(d) - p0(d)) / h);
-      reg.push_back(0);
-      friction.push_back(0);
-      warm.push_back(0);
-    }
-    graspRows_.push_back(id);
+    if (attach(s.grasp, end.tip + end.orientation * s.grasp.anchor)) graspRows_.push_back(id);
   }
-
-  // Swage attachments: the same three rows, to the swage where the needle ends the step.
   needleRows_.clear();
-  for (const auto& [id, n] : needles_) {
-    const Grasp& g = n.attachment;
-    if (!g.active() || !prepared_[g.thread]) continue;
-    const Thread& t = threads_[g.thread];
-    const Vec3 p0 = contactCurve(t, g.segment, cs.polyline).position(g.u);
-    const Vec3 anchor = needlePoseAfter(n, nextPose_).toWorld(g.anchor);
-    for (int d = 0; d < 3; ++d) {
-      Row row;
-      row.count = curvePointEntries(t, CurveLocation{g.thread, g.segment, g.u}, Vec3::Unit(d), 1, cs.polyline,
-                                    row.entries);
-      rows_.push_back(row);
-      kind.push_back(RowKind::Bilateral);
-      target.push_back((anchor(d) - p0(d)) / h);
-      reg.push_back(0);
-      friction.push_back(0);
-      warm.push_back(0);
-    }
-    needleRows_.push_back(id);
-  }
+  for (const auto& [id, n] : needles_)
+    if (attach(n.attachment, needlePoseAfter(n, nextPose_).toWorld(n.attachment.anchor))) needleRows_.push_back(id);
 
   const int R = static_cast<int>(rows_.size());
   problem_.kind = kind;
