@@ -99,7 +99,7 @@ std::string usageText() {
          "        recording is intact; --video renders it as a headless run does\n"
          "  bench [--quick] [--csv OUT.csv] [--plot OUT.png]\n"
          "        speed against accuracy: this method and its alternatives on the validation\n"
-         "        scenes; a CSV row per run and a PNG chart (gnuplot); --quick: about 15 s\n"
+         "        scenes; a CSV row per run and a PNG chart (gnuplot); --quick: about 30 s\n"
          "\n"
          "options:\n"
          "  --set key=value   change a value of the scene file before it is read, e.g.\n"

@@ -35,7 +35,7 @@ std::vector<Case> sweepCases(bool quick) {
     add({SceneKind::Stretch5, {false}, {40}, {1, 4}}, methods, budget, out);
     add({SceneKind::Stretch15, {false, true}, {40}, {1}}, methods, budget, out);
     add({SceneKind::Stretch15, {false}, {40}, {4}}, methods, budget, out);
-    // The wrap's contact solve costs ~30 ms a step: 20 ms of it show the failures.
+    // 20 ms of the wrap show the failures (its contact solve costs ~3.5 ms a step).
     add({SceneKind::CylinderWrap, {false}, {30}, {1}, 0.02}, methods, budget, out);
     // The knot-tightening scene runs 2.9 s: the real thread only (the paper's takes ~8 ms a step).
     add({SceneKind::Knot, {false}, {80}, {1}}, methods, budget, out);
