@@ -59,6 +59,7 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
   }
   std::optional<engine::Scene> scene;
   std::unique_ptr<Session> session;
+  ColorCues cues;
   if (exercises::isExerciseConfig(configFile)) {
     const exercises::FrsDomeKnotLoad load = exercises::loadFrsDomeKnotConfig(configFile, h.overrides);
     if (!load.config) {
@@ -72,6 +73,8 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
       return kExitBadInput;
     }
     session = std::make_unique<ExerciseSession>(std::move(ex), h.exercise);
+    const exercises::CueThresholds& c = load.config->cues;
+    cues = withExerciseWarnings(cues, c.tensionWarning, c.instrumentForceWarning, c.domeForceWarning);
   } else {
     engine::SceneLoad load = engine::loadScene(configFile, h.overrides);
     if (!load.scene) {
@@ -105,7 +108,7 @@ int replayCommand(const CliOptions& options, std::ostream& out, std::ostream& er
   vo.fps = options.fps;
   vo.focus = session->focus();
   std::string error;
-  std::unique_ptr<HeadlessVideo> video = HeadlessVideo::open(vo, ColorCues{}, world, rec.duration(), h.timeStep, error);
+  std::unique_ptr<HeadlessVideo> video = HeadlessVideo::open(vo, cues, world, rec.duration(), h.timeStep, error);
   if (!video && !error.empty()) {
     err << "suturesim: " << error << "\n";
     return kExitRunFailed;

@@ -219,7 +219,10 @@ int runCommand(const CliOptions& options, std::ostream& out, std::ostream& err) 
     }
     cues = *c.cues;
   }
-  if (isExercise) cues.tension.warningFraction = exercise->cues.tensionWarning;
+  // The exercise's own thresholds: the tension warning and the forces where jaws and dome turn.
+  if (isExercise)
+    cues = withExerciseWarnings(cues, exercise->cues.tensionWarning, exercise->cues.instrumentForceWarning,
+                                exercise->cues.domeForceWarning);
 
   const bool window = !options.headless && hasDisplay();
   if (!options.script.empty() && window) {
