@@ -205,6 +205,9 @@ std::string RunReport::json() const {
     perInstrument("path_length", m.pathLength);
     perInstrument("collisions", m.collisions);
     perInstrument("collision_time", m.collisionTime);
+    perInstrument("time_over_force_warning", m.timeOverForceWarning);
+    w.key("time_over_dome_warning").number(m.timeOverDomeWarning);
+    w.key("needle_bends").integer(m.needleBends);
     perInstrument("contact_force_max", m.contactForceMax);
     perInstrument("contact_force_mean", m.contactForceMean);
     perInstrument("grasps", m.grasps);

@@ -13,7 +13,7 @@ add_library(suturesim_exercises
   frs_dome_knot/world_builder.cpp
   frs_dome_knot/knot_progress.cpp
   frs_dome_knot/knot_observer.cpp
-  frs_dome_knot/instrument_proximity.cpp
+  frs_dome_knot/instrument_obstacles.cpp
   frs_dome_knot/exercise.cpp
   exercise_config.cpp
   metrics.cpp

@@ -23,8 +23,12 @@ double Metrics::totalCollisionTime() const {
   return t;
 }
 
-MetricsAccumulator::MetricsAccumulator(double timeStep, double warningFraction)
-    : h_(timeStep), warning_(warningFraction) {}
+MetricsAccumulator::MetricsAccumulator(double timeStep, double warningFraction, double instrumentForceWarning,
+                                       double domeForceWarning)
+    : h_(timeStep),
+      warning_(warningFraction),
+      instrumentForceWarning_(instrumentForceWarning),
+      domeForceWarning_(domeForceWarning) {}
 
 void MetricsAccumulator::addStep(const StepSample& s) {
   double peak = 0;
@@ -44,6 +48,8 @@ void MetricsAccumulator::addStep(const StepSample& s) {
   m2Tension_ += delta * (peak - meanTension_);
   if (over) m_.timeOverWarning += h_;
   m_.breakages += s.breaks;
+  m_.needleBends += s.needleBends;
+  if (s.obstacleLoadMax >= domeForceWarning_) m_.timeOverDomeWarning += h_;
   for (std::size_t i = 0; i < s.tips.size(); ++i) {
     // The first step has no previous position: the path starts there.
     if (m_.steps > 1) m_.pathLength[i] += (s.tips[i] - lastTips_[i]).norm();
@@ -53,6 +59,7 @@ void MetricsAccumulator::addStep(const StepSample& s) {
       if (!wasColliding_[i]) ++m_.collisions[i];
     }
     wasColliding_[i] = s.colliding[i];
+    if (s.contactForce[i] + s.obstacleForce[i] >= instrumentForceWarning_) m_.timeOverForceWarning[i] += h_;
     m_.contactForceMax[i] = std::max(m_.contactForceMax[i], s.contactForce[i]);
     m_.contactForceMean[i] += (s.contactForce[i] - m_.contactForceMean[i]) / static_cast<double>(m_.steps);
     m_.grasps[i] += s.grasps[i];

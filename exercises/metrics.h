@@ -22,7 +22,11 @@ struct ThreadTensionSample {
 struct StepSample {
   std::span<const ThreadTensionSample> threads;
   std::array<engine::Vec3, kInstrumentCount> tips{};  ///< instrument tip positions after the step [m]
-  std::array<bool, kInstrumentCount> colliding{};     ///< instrument touching the dome or an eyelet
+  std::array<bool, kInstrumentCount> colliding{};     ///< instrument overlapping the dome or an eyelet
+  // Penalty force of the dome and eyelets on each instrument (engine/rigid/instrument_collision.h) [N].
+  std::array<double, kInstrumentCount> obstacleForce{};
+  double obstacleLoadMax = 0;  ///< largest penalty force of the instruments on one obstacle [N]
+  int needleBends = 0;         ///< needle Bent events in this step
   int breaks = 0;                                     ///< thread ruptures in this step
   std::array<double, kInstrumentCount> contactForce{};  ///< instrument's contact force on the thread this step [N]
   // Instrument events of this step (engine InstrumentEventKind), per instrument.
@@ -44,6 +48,11 @@ struct Metrics {
   std::array<double, kInstrumentCount> contactForceMax{};  ///< largest contact force on the thread [N]
   std::array<double, kInstrumentCount> contactForceMean{};  ///< mean over steps [N]
   std::array<int, kInstrumentCount> grasps{}, releases{}, drops{}, cuts{};
+  // Time with the instrument's force (thread contacts plus obstacle penalty, what its jaw cue
+  // shows) at or above the instrument force warning [s].
+  std::array<double, kInstrumentCount> timeOverForceWarning{};
+  double timeOverDomeWarning = 0;  ///< time with some obstacle's load at or above the dome force warning [s]
+  int needleBends = 0;             ///< times a needle passed its elastic limit (Bent events)
 
   double totalPathLength() const;
   int totalCollisions() const;
@@ -60,8 +69,11 @@ struct Score {
 class MetricsAccumulator {
  public:
   // timeStep: the fixed step [s]; warningFraction: the tension cue's threshold as a fraction of
-  // each thread's rupture force (a config's cues.tension_warning) [-].
-  MetricsAccumulator(double timeStep, double warningFraction);
+  // each thread's rupture force (a config's cues.tension_warning) [-]; the force warnings [N] are
+  // cues.instrument_force_warning and cues.dome_force_warning.
+  MetricsAccumulator(double timeStep, double warningFraction,
+                     double instrumentForceWarning = CueThresholds{}.instrumentForceWarning,
+                     double domeForceWarning = CueThresholds{}.domeForceWarning);
 
   void addStep(const StepSample& sample);
   Metrics metrics() const;
@@ -69,6 +81,7 @@ class MetricsAccumulator {
  private:
   double h_;
   double warning_;  // fraction of the rupture force
+  double instrumentForceWarning_, domeForceWarning_;  // [N]
   Metrics m_;
   double meanTension_ = 0, m2Tension_ = 0;  // Welford's running mean and sum of squared deviations
   std::array<engine::Vec3, kInstrumentCount> lastTips_{};

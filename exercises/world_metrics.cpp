@@ -26,7 +26,7 @@ void WorldMetrics::addStep(const engine::World& world, const InstrumentTargets& 
 }
 
 void WorldMetrics::addStep(const engine::World& world, const std::array<int, kInstrumentCount>& instruments,
-                           const std::array<bool, kInstrumentCount>& colliding) {
+                           const ObstacleSample& obstacles) {
   StepSample sample;
   fillThreads(world, sample);
   for (int i = 0; i < kInstrumentCount; ++i) {
@@ -46,7 +46,11 @@ void WorldMetrics::addStep(const engine::World& world, const std::array<int, kIn
       }
     }
   }
-  sample.colliding = colliding;
+  for (const engine::NeedleEvent& e : world.needleEvents())
+    if (e.kind == engine::NeedleEventKind::Bent) ++sample.needleBends;
+  sample.colliding = obstacles.colliding;
+  sample.obstacleForce = obstacles.force;
+  sample.obstacleLoadMax = obstacles.loadMax;
   accumulator_.addStep(sample);
 }
 

@@ -69,6 +69,14 @@ void fillShapeCues(const engine::World& world, const engine::ObstacleContactSett
     }
     s.instruments.push_back(v);
   }
+  // The needles' chord capsules follow the instruments': each shows its needle's bending load.
+  for (int i = statics; i < count; ++i) {
+    const int needle = world.shapeNeedle(i);
+    if (needle < 0) continue;
+    ShapeCueState& cue = s.shapeCues[i];
+    cue.role = ShapeRole::Needle;
+    cue.loadFraction = world.needle(needle).loadFraction;
+  }
 }
 
 }  // namespace

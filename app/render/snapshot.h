@@ -48,7 +48,7 @@ struct ShapeCueState {
   // force (InstrumentView::force) [N].
   double force = 0;
   // Load over breakage load of the needle this shape is part of [-]: any shape that has one is
-  // drawn as a needle. Empty for every other shape, and for all until the needle body fills it.
+  // drawn as a needle (World::needle(id).loadFraction). Empty for every other shape.
   std::optional<double> loadFraction;
 };
 

@@ -150,6 +150,8 @@ class ConfigParser {
       return;
     }
     c.needle = *n;
+    c.needleLine = v.Mark().line + 1;
+    c.needleColumn = v.Mark().column + 1;
   }
 
   void parseThread(const YAML::Node& map, FrsDomeKnotConfig& c) {

@@ -41,6 +41,7 @@ struct FrsDomeKnotConfig {
   DomeGeometry geometry;
   std::array<std::string, 2> eyelets;  ///< names in `geometry`
   NeedleDef needle;
+  int needleLine = 0, needleColumn = 0;  ///< where the needle is named, for errors of its placement
   engine::Material material;           ///< the thread's preset (its name is material.name)
   engine::Real threadLength = 0.15;    ///< [m]
   int segments = 60;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "engine/topology/thread_curve.h"
-#include "exercises/frs_dome_knot/instrument_proximity.h"
+#include "exercises/frs_dome_knot/instrument_obstacles.h"
 #include "exercises/frs_dome_knot/world_builder.h"
 
 namespace exercises {
@@ -26,6 +26,25 @@ KnotRings ringsOf(const FrsDomeKnotConfig& c) {
   return knotRings(poses, radii);
 }
 
+// The engine needle of the config's preset, swaged to the thread's last end, the arc in the
+// horizontal plane beyond the end; -1 with `error` when the world cannot take it.
+int addNeedle(const FrsDomeKnotConfig& c, int thread, engine::World& world, std::string& error) {
+  engine::NeedleDef d;
+  d.arcRadius = c.needle.radius();
+  d.arcAngle = c.needle.arcAngle();
+  d.wireRadius = 0.5 * c.needle.wireDiameter;
+  const std::vector<engine::ThreadNode>& nodes = world.threads()[thread].nodes();
+  const engine::Vec3 end = nodes.back().x;
+  const engine::Vec3 outward = (nodes[nodes.size() - 2].x - end).normalized();
+  d.pose = engine::needlePoseAtSwage(d, end, outward, engine::Vec3::UnitZ());
+  const std::string problem = world.checkNeedle(d, thread, engine::ThreadEnd::Last);
+  if (!problem.empty()) {
+    error = engine::ConfigError{c.path, c.needleLine, c.needleColumn, "needle '" + c.needle.name + "': " + problem}.str();
+    return -1;
+  }
+  return world.addNeedle(d, thread, engine::ThreadEnd::Last);
+}
+
 }  // namespace
 
 std::unique_ptr<FrsDomeKnotExercise> FrsDomeKnotExercise::create(const FrsDomeKnotConfig& config, std::string& error) {
@@ -39,17 +58,13 @@ std::unique_ptr<FrsDomeKnotExercise> FrsDomeKnotExercise::create(const FrsDomeKn
   std::unique_ptr<FrsDomeKnotExercise> ex(new FrsDomeKnotExercise(config, ringsOf(config)));
   ex->world_ = std::make_unique<engine::World>(parts->def);
   ex->ids_ = populateWorld(*parts, *ex->world_);
-  // The dome as its outer sphere (instruments stay above the base plate), the eyelets as built.
-  engine::Shape dome;
-  dome.type = engine::ShapeType::Sphere;
-  dome.radius = config.geometry.dome.outerRadius();
-  ex->obstacles_.push_back(dome);
-  for (std::size_t i = 1; i < parts->shapes.size(); ++i) ex->obstacles_.push_back(parts->shapes[i]);
+  ex->needle_ = addNeedle(config, 0, *ex->world_, error);
+  if (ex->needle_ < 0) return nullptr;
   return ex;
 }
 
 FrsDomeKnotExercise::FrsDomeKnotExercise(const FrsDomeKnotConfig& config, const KnotRings& rings)
-    : config_(config), rings_(rings), metrics_(config.timeStep, config.cues.tensionWarning) {
+    : config_(config), rings_(rings), metrics_(config.timeStep, config.cues) {
   knotOptions_.threadRadius = 0.5 * config.material.collisionDiameter;
   KnotRules rules;
   rules.timeLimit = config.timeLimit;
@@ -70,7 +85,7 @@ engine::StepReport FrsDomeKnotExercise::step(const InstrumentTargets& targets) {
   for (int i = 0; i < kInstrumentCount; ++i)
     world_->setInstrumentTarget(ids_[i], engine::InstrumentPose{targets[i].position, targets[i].orientation, targets[i].jaw});
   const engine::StepReport report = world_->step();
-  metrics_.addStep(*world_, ids_, instrumentsTouching(*world_, ids_, obstacles_));
+  metrics_.addStep(*world_, ids_, instrumentObstacles(*world_, ids_, kDomeShape, config_.geometry.dome.outerRadius()));
   ruptures_ += static_cast<int>(world_->breakEvents().size());
   for (const engine::InstrumentEvent& e : world_->instrumentEvents())
     if (e.kind == engine::InstrumentEventKind::Cut) ++cuts_;

@@ -2,6 +2,7 @@
 // The FRS dome knot-tying exercise at run time: the world built from its config (dome, eyelets,
 // thread, two needle drivers and the scissors as engine instruments), stepped with instrument
 // targets, its goals followed from the thread's geometry (KnotProgress), its metrics and score.
+// The config's needle is swaged to the thread's last end, resting beside it until a driver takes it.
 // Runs, replays, the window and tests all step it through step(), so they step alike.
 
 #include <array>
@@ -63,6 +64,8 @@ class FrsDomeKnotExercise {
   const FrsDomeKnotConfig& config() const { return config_; }
   // Engine instrument ids in Instrument order.
   const std::array<int, kInstrumentCount>& instruments() const { return ids_; }
+  // The engine needle swaged to the thread's last end.
+  int needle() const { return needle_; }
   // The instruments' initial poses as targets.
   InstrumentTargets restingTargets() const;
 
@@ -87,7 +90,7 @@ class FrsDomeKnotExercise {
   FrsDomeKnotConfig config_;
   std::unique_ptr<engine::World> world_;
   std::array<int, kInstrumentCount> ids_{-1, -1, -1};
-  std::vector<engine::Shape> obstacles_;  // for the instruments' collisions (instrument_proximity.h)
+  int needle_ = -1;
   KnotRings rings_;
   engine::SurgicalKnotOptions knotOptions_;
   KnotProgress progress_;

@@ -17,6 +17,9 @@
 
 namespace exercises {
 
+// The dome is the first static shape of the world.
+inline constexpr int kDomeShape = 0;
+
 struct FrsDomeKnotWorld {
   engine::WorldDef def;              ///< the config's time step, gravity -z, contacts on
   std::vector<engine::Shape> shapes;  ///< the dome (its generated mesh), then the two eyelets (exact tori)

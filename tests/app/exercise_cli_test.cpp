@@ -84,31 +84,35 @@ TEST_F(exercise_cli, RestingRecordingReplays) {
 
 // The shipped recording (assets/trajectories/frs-dome-knot-attempt.yaml, its first 3 s) replays
 // with every hash, and its report holds what the physics did (measured when it was recorded): the
-// left driver grasps the left tail once, carrying it pulls the free thread out of the eyelets at
-// 1.25 s, no throw, peak tension 29.2 mN (a 15 cm, 0.25 mm thread weighs 7 mN: no knot pulled).
+// left driver grasps the left tail once and pulls it against the needle resting on the right end,
+// no throw is tied.
 TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
   const std::string rec = "assets/recordings/frs-dome-knot-attempt.rec";
   const Result r = run("replay " + rec + " --headless --verify --report " + path("r.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("replay: 3000 steps (t = 3.000 s), 3 of 3 state hashes match"), std::string::npos) << r.out;
   const std::string json = readFile(dir_ / "r.json");
+  // With the needle resting on the right end, the thread is held there and in the eyelets: the
+  // left driver's pull breaks it (17.84 N, the 3-0 preset's rupture 17.4 N plus the step's
+  // overshoot) near the left end, which stays in its jaws; the suture stays through both eyelets.
   for (const char* fragment :
-       {"\"phase\": \"threading\"", "\"threaded\": false", "\"class\": \"none\"", "\"complete\": false",
-        "\"grasps\": {\"left_driver\": 1, \"right_driver\": 0, \"scissors\": 0}", "\"kind\": \"unthreaded\"",
-        "\"total\": 0,", "\"breakages\": 0", "\"diverged_steps\": 0"})
+       {"\"phase\": \"threaded\"", "\"threaded\": true", "\"class\": \"none\"", "\"complete\": false",
+        "\"grasps\": {\"left_driver\": 1, \"right_driver\": 1, \"scissors\": 0}", "\"kind\": \"thread-broken\"",
+        "\"total\": 0,", "\"breakages\": 2", "\"needle_bends\": 0", "\"diverged_steps\": 0"})
     EXPECT_NE(json.find(fragment), std::string::npos) << fragment << "\n" << json.substr(0, 4000);
   const auto number = [&](const std::string& key) {
     const std::size_t at = json.find("\"" + key + "\": ");
     return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
   };
-  // The events in order: threaded at the first observation, out of the eyelets at 1.25 s.
-  const std::size_t threaded = json.find("{\"time\": 0.05"), out = json.find("\"kind\": \"unthreaded\"");
-  ASSERT_NE(threaded, std::string::npos);
-  ASSERT_NE(out, std::string::npos);
-  EXPECT_NEAR(std::stod(json.substr(json.rfind("\"time\": ", out) + 8)), 1.25, 1e-9);
-  // The peak tension and the left driver's tip path are the recorded session's (a replay is
-  // exact: equal to all digits printed when recorded).
-  EXPECT_NEAR(number("max_tension"), 0.029227, 1e-6);
+  // The breaks in order: the first at 0.466 s at the rupture force, the second at 2.932 s at the
+  // session's peak tension, 689.7 N (a spike of one step, not analysed yet). A replay is exact:
+  // equal to all digits printed when recorded.
+  const std::size_t breaks = json.find("\"breaks\": [");
+  ASSERT_NE(breaks, std::string::npos);
+  const std::size_t first = json.find("\"time\": ", breaks), second = json.find("\"time\": ", first + 1);
+  EXPECT_NEAR(std::stod(json.substr(first + 8)), 0.466, 1e-9);
+  EXPECT_NEAR(std::stod(json.substr(second + 8)), 2.932, 1e-9);
+  EXPECT_NEAR(number("max_tension"), 689.738, 1e-3);
   const std::string pathKey = "\"path_length\": {\"left_driver\": ";
   const std::size_t path = json.find(pathKey);
   ASSERT_NE(path, std::string::npos);

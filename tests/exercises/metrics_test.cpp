@@ -92,6 +92,30 @@ TEST(Metrics, PathLengthAndCollisions) {
   EXPECT_EQ(m.breakages, 1);
 }
 
+// Time with excessive force: an instrument's thread plus obstacle force against the instrument
+// warning (5 N), the largest load on one obstacle against the dome warning (2 N), each step of
+// 0.1 s counted whole; needle Bent events are summed.
+TEST(Metrics, TimeOverTheForceWarnings) {
+  MetricsAccumulator acc(0.1, 1, 5.0, 2.0);
+  const double thread[] = {1, 4, 0, 6};
+  const double obstacle[] = {0, 1, 3, 0};
+  for (int i = 0; i < 4; ++i) {
+    StepSample s;
+    s.contactForce = {thread[i], 0, 0};
+    s.obstacleForce = {obstacle[i], 0, 0};
+    s.obstacleLoadMax = obstacle[i];
+    s.needleBends = i == 3 ? 1 : 0;
+    acc.addStep(s);
+  }
+  const Metrics m = acc.metrics();
+  // Steps 1 (4 + 1 = 5 N, at the warning) and 3 (6 N).
+  EXPECT_NEAR(m.timeOverForceWarning[0], 0.2, 1e-15);
+  EXPECT_EQ(m.timeOverForceWarning[1], 0);
+  // Step 2 only (3 N on the dome).
+  EXPECT_NEAR(m.timeOverDomeWarning, 0.1, 1e-15);
+  EXPECT_EQ(m.needleBends, 1);
+}
+
 TEST(Metrics, ScoreIsTheWeightedSum) {
   Metrics m;
   m.time = 100;

@@ -16,7 +16,7 @@ std::unique_ptr<FrsDomeKnotExercise> create() {
   return ex;
 }
 
-// At rest the suture lies through both eyelets, the instruments stay where they start (2-3 cm
+// At rest the suture lies through both eyelets, its needle on the last end, the instruments stay where they start (2-3 cm
 // above the thread: no contact, no path) and the knot is read every 50 ms.
 TEST(FrsDomeKnotExercise, AtRestTheSutureIsThreaded) {
   std::unique_ptr<FrsDomeKnotExercise> ex = create();
@@ -35,6 +35,14 @@ TEST(FrsDomeKnotExercise, AtRestTheSutureIsThreaded) {
     EXPECT_EQ(m.collisions[i], 0);
     EXPECT_EQ(m.grasps[i], 0);
   }
+  // The SH-1 needle rests beside the last end, the thread on its swage within the contacts'
+  // allowance (0.1 thread radius, 12.5 um); nothing bends it.
+  ASSERT_TRUE(ex->world().hasNeedle(ex->needle()));
+  const engine::NeedleState& needle = ex->world().needle(ex->needle());
+  EXPECT_NEAR(needle.def.arcRadius, 0.022 / engine::kPi, 1e-15);
+  EXPECT_LT(needle.attachmentError, 1.25e-5);
+  EXPECT_LT(needle.loadFraction, 1.0);
+  EXPECT_EQ(m.needleBends, 0);
   // Not complete: no score (FLS/FRS), the time penalty is still counted.
   const ExerciseScore s = ex->score();
   EXPECT_FALSE(s.complete);
@@ -42,16 +50,18 @@ TEST(FrsDomeKnotExercise, AtRestTheSutureIsThreaded) {
   EXPECT_NEAR(s.metrics.time, 0.2, 1e-12);
 }
 
-// The scissors come down over the right tail 4 cm from the dome axis and close: the engine cuts
-// it (a Cut event, a second thread piece), the metrics count it, and since no knot is tied the
-// state machine counts a cut before the knot. The piece through both eyelets is still the suture.
+// The scissors come down over the left tail 4 cm from the dome axis and close: the engine cuts
+// it at node 14 (a Cut event; the free 14-segment end is thread 0, the 46 segments through both
+// eyelets to the needle thread 1), the metrics count it, and since no knot is tied the state
+// machine counts a cut before the knot. The left tail is cut since the right one ends on the
+// resting needle: held at both ends there, the closing blades break it.
 TEST(FrsDomeKnotExercise, ScissorsCutBeforeTheKnotIsAFault) {
   std::unique_ptr<FrsDomeKnotExercise> ex = create();
   ASSERT_TRUE(ex);
   InstrumentTargets t = ex->restingTargets();
   InstrumentTarget& scissors = target(t, Instrument::Scissors);
   // The blades point down and open across the thread; the thread enters them 4 mm up from the tip.
-  scissors.position = engine::Vec3(0.04, 0, ex->world().threads()[0].nodes()[46].x.z() - 0.004);
+  scissors.position = engine::Vec3(-0.04, 0, ex->world().threads()[0].nodes()[14].x.z() - 0.004);
   for (int i = 0; i < 300; ++i) ex->step(t);
   scissors.jaw = 0;
   for (int i = 0; i < 200; ++i) ex->step(t);
@@ -63,7 +73,9 @@ TEST(FrsDomeKnotExercise, ScissorsCutBeforeTheKnotIsAFault) {
   EXPECT_EQ(ex->progress().cutsBeforeTied(), 1);
   EXPECT_EQ(ex->progress().tailCuts(), 0);
   EXPECT_EQ(ex->progress().phase(), KnotPhase::Threaded);
-  EXPECT_EQ(ex->suturePiece(), 0);
+  EXPECT_EQ(m.breakages, 0);
+  EXPECT_EQ(ex->suturePiece(), 1);
+  EXPECT_EQ(ex->world().threads()[1].segmentCount(), 46);
   EXPECT_EQ(ex->score().cutBeforeTied, 100.0);
 }
 
