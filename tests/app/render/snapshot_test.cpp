@@ -52,6 +52,26 @@ TEST(snapshot, ShapeCuesCarryTheInstrumentObstacleForces) {
 }
 
 // The penalty stiffness is the caller's: twice the stiffness, twice the force.
+// A needle's chord capsules follow the instrument's: each has the Needle role and its needle's
+// load fraction (0 at rest: nothing loads a free needle), so the renderer draws it in the needle cue.
+TEST(snapshot, NeedleCapsulesCarryTheNeedleLoad) {
+  const auto world = testing_scene::domeWithDriver(-4e-3);
+  engine::NeedleDef def;  // SH-1
+  def.pose.position = engine::Vec3(0.03, 0, 0.1);
+  const int needle = world->addNeedle(def);
+  const WorldSnapshot s = takeSnapshot(*world);
+  const int capsules = engine::needleCapsuleCount(def);
+  EXPECT_EQ(capsules, 30);  // README, Needle: a sagitta under 5% of the wire radius
+  ASSERT_EQ(s.shapeCues.size(), static_cast<std::size_t>(4 + capsules));
+  EXPECT_EQ(s.shapeCues[3].role, ShapeRole::InstrumentJaw);
+  for (int i = 4; i < 4 + capsules; ++i) {
+    EXPECT_EQ(s.shapeCues[i].role, ShapeRole::Needle);
+    ASSERT_TRUE(s.shapeCues[i].loadFraction);
+    EXPECT_EQ(*s.shapeCues[i].loadFraction, world->needle(needle).loadFraction);
+  }
+  EXPECT_EQ(world->needle(needle).loadFraction, 0.0);
+}
+
 TEST(snapshot, ObstacleStiffnessIsAParameter) {
   const auto world = testing_scene::domeWithDriver(2.5e-3);
   engine::ObstacleContactSettings stiff;
