@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/render/image.h"
 #include "exercises/recording.h"
 #include "tests/app/process.h"
 
@@ -138,6 +139,32 @@ TEST_F(exercise_cli, OneChangedFrameChangesTheHash) {
   EXPECT_EQ(changed.status, 1);
   EXPECT_NE(changed.err.find("replay diverged at step 1000 (t = 1.000 s)"), std::string::npos) << changed.err;
   EXPECT_EQ(lineCount(changed.err), 1) << changed.err;
+}
+
+// The config's cues block reaches the headless renderer (its tension threshold; the two forces go
+// through the same withExerciseWarnings call): with cues.tension_warning at 1e-9 of the rupture
+// force the resting thread's tension (up to 9e-5 N of 17.4 N, 5e-6) is past it and the thread is
+// drawn in the warning yellow (1.00, 0.84, 0.10; lit on screen about (153, 169, 61)); at the
+// shipped 0.5 no pixel is that yellow.
+TEST_F(exercise_cli, ConfigCuesReachTheRenderer) {
+  const auto yellowPixels = [&](const std::string& warning) {
+    const std::string png = "cue-" + warning + ".png";
+    const Result r = run("run frs-dome-knot --headless --duration 0.05 --size 320x180 --set cues.tension_warning=" +
+                         warning + " --screenshot " + path(png));
+    EXPECT_EQ(r.status, 0) << r.err;
+    const app::Image image = app::readPng((dir_ / png).string());
+    EXPECT_EQ(image.width, 320);
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const std::uint8_t* p = image.at(x, y);
+        if (p[0] > 130 && p[1] > 130 && p[2] < 90) ++n;
+      }
+    return n;
+  };
+  EXPECT_EQ(yellowPixels("0.5"), 0);
+  // Measured 121 pixels (within 150, 120, 100): the left half of the thread, 2 pixels wide.
+  EXPECT_GT(yellowPixels("1e-9"), 50);
 }
 
 // replay --video renders the exercise headless as run --video does: round(T fps) frames.
