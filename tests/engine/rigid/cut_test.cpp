@@ -16,14 +16,8 @@ Real restLength(const Thread& t) {
 // x = 3.3 mm (segment 18, u = 0.3): cut at node 18 into 18 + 12 segments whose lengths add up
 // to the original, and the driver's grasp follows the piece it holds.
 TEST(Cut, ScissorsCutTheThreadInTwoWhoseLengthsAddUp) {
-  WorldDef w;
-  w.gravity.setZero();
-  World world(w);
-  ThreadDef d;
-  d.material = test::vicryl30();
-  d.length = 0.03;
-  d.segments = 30;
-  d.start = Vec3(-0.015, 0, 0);
+  World world(test::weightlessWorld());
+  const ThreadDef d = test::threeCentimetreThread();
   world.createThread(d);
   const Real rest = restLength(world.threads()[0]);
   const Real arc = test::totalLength(world.threads()[0]);

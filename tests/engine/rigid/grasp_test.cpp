@@ -63,15 +63,8 @@ TEST(Grasp, GraspedPointFollowsTheJaw) {
 // between a clamp and a kinematic jaw has no finite answer), and the grasp either follows the free piece it holds or, if the grasped
 // segment broke, is dropped with a Drop event.
 TEST(Grasp, BrokenThreadMovesOrDropsTheGrasp) {
-  WorldDef w;
-  w.gravity.setZero();
-  World world(w);
-  ThreadDef d;
-  d.material = test::vicryl30();
-  d.length = 0.02;
-  d.segments = 10;
-  d.compliant = true;
-  d.clamps.push_back({0, true, true});
+  World world(test::weightlessWorld());
+  const ThreadDef d = test::clampedCompliantThread();
   world.createThread(d);
   const int driver = world.addInstrument(test::driverAt(Vec3(0.02, 0, 0), Vec3::UnitY(), Vec3::UnitZ(), 0.16));
   InstrumentPose target = world.instrument(driver).pose;

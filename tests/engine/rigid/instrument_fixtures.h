@@ -32,6 +32,36 @@ inline Vec3 threadPoint(const Thread& t, int segment, Real u) { return contactCu
 // The world position of an instrument's grasp anchor.
 inline Vec3 anchorPoint(const InstrumentState& s) { return s.pose.tip + s.pose.orientation * s.grasp.anchor; }
 
+// A zero-gravity world: the instrument scenes measure the instruments' effect alone.
+inline WorldDef weightlessWorld() {
+  WorldDef w;
+  w.gravity.setZero();
+  return w;
+}
+
+// The 3 cm, 30-segment real thread along x, centred on the origin, of the cut scenes.
+inline ThreadDef threeCentimetreThread() {
+  ThreadDef d;
+  d.material = vicryl30();
+  d.length = 0.03;
+  d.segments = 30;
+  d.start = Vec3(-0.015, 0, 0);
+  return d;
+}
+
+// A compliant 2 cm, 10-segment thread clamped at its first node, along x, for the rupture scenes:
+// compliant, so that the tension is E A times the strain (a rigid thread between a clamp and a
+// kinematic body has no finite answer).
+inline ThreadDef clampedCompliantThread() {
+  ThreadDef d;
+  d.material = vicryl30();
+  d.length = 0.02;
+  d.segments = 10;
+  d.compliant = true;
+  d.clamps.push_back({0, true, true});
+  return d;
+}
+
 inline Vec3 centreOfMass(const Thread& t) {
   Vec3 c = Vec3::Zero();
   Real m = 0;

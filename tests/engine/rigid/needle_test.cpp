@@ -398,14 +398,8 @@ TEST(Needle, ThreadOnALiftedNeedleIsLifted) {
 // the thread's line); scissors cut the thread at node 18: the swage keeps the tail piece,
 // renumbered, and still holds it.
 TEST(Needle, CutThreadStaysOnTheSwage) {
-  WorldDef w;
-  w.gravity.setZero();
-  World world(w);
-  ThreadDef d;
-  d.material = test::vicryl30();
-  d.length = 0.03;
-  d.segments = 30;
-  d.start = Vec3(-0.015, 0, 0);
+  World world(test::weightlessWorld());
+  const ThreadDef d = test::threeCentimetreThread();
   const int thread = world.createThread(d);
   NeedleDef def = sh1();
   const Vec3 swage(0.015, 0, 0);
@@ -451,15 +445,8 @@ TEST(Needle, CutThreadStaysOnTheSwage) {
 // needle, held a quarter turn from its swage (lever arm R), passed its elastic limit (M_y / R
 // = 1.4 N): one Bent event.
 TEST(Needle, BrokenThreadDetachesOrStaysOnTheSwage) {
-  WorldDef w;
-  w.gravity.setZero();
-  World world(w);
-  ThreadDef d;
-  d.material = test::vicryl30();
-  d.length = 0.02;
-  d.segments = 10;
-  d.compliant = true;
-  d.clamps.push_back({0, true, true});
+  World world(test::weightlessWorld());
+  const ThreadDef d = test::clampedCompliantThread();
   const int thread = world.createThread(d);
   NeedleDef def = sh1();
   def.pose = needlePoseAtSwage(def, Vec3(0.02, 0, 0), -Vec3::UnitX(), Vec3::UnitZ());
