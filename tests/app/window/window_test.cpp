@@ -72,7 +72,7 @@ TEST(window, RunsTheExerciseAndRecordsIt) {
       "xvfb-run -a -s '-screen 0 1024x768x24' '" + std::string(SUTURESIM_BINARY) +
           "' run frs-dome-knot --frames 8 --size 320x180 --report '" + report.string() + "' --record '" +
           rec.string() + "'",
-      fs::current_path());
+      dir);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_EQ(r.err.find("running headless"), std::string::npos) << "the window did not open: " << r.err;
   EXPECT_NE(r.out.find("exercise: threaded, through both eyelets"), std::string::npos) << r.out;
@@ -80,7 +80,7 @@ TEST(window, RunsTheExerciseAndRecordsIt) {
   EXPECT_NE(json.find("\"exercise\": {"), std::string::npos);
   EXPECT_NE(json.find("\"name\": \"frs-dome-knot\""), std::string::npos);
   const testing_process::Result replay = testing_process::run(
-      "'" + std::string(SUTURESIM_BINARY) + "' replay '" + rec.string() + "' --verify", fs::current_path());
+      "'" + std::string(SUTURESIM_BINARY) + "' replay '" + rec.string() + "' --verify", dir);
   EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
   EXPECT_NE(replay.out.find("exercise: threaded"), std::string::npos) << replay.out;
   fs::remove_all(dir);
