@@ -7,27 +7,43 @@
 namespace engine {
 namespace {
 
+// A 2 cm, 20-segment thread lying across a driver's horizontal 8 mm shaft (axis y, its middle at
+// y = 0), under gravity; the driver moves at most `speed`.
+struct ThreadOnShaft {
+  World world{WorldDef{}};
+  InstrumentDef def;
+  ThreadDef thread;
+  int driver = -1;
+  Real r = 0;
+
+  explicit ThreadOnShaft(Real speed) {
+    def.maxSpeed = speed;
+    def.pose.orientation = test::jawFrame(Vec3::UnitY(), Vec3::UnitZ());
+    // The shaft spans local x in [-jaw - r - length, -jaw - r].
+    const InstrumentGeometry& g = def.geometry;
+    def.pose.tip = Vec3(0, g.jawLength + g.shaftRadius + 0.5 * g.shaftLength, 0);
+    driver = world.addInstrument(def);
+    thread.material = test::vicryl30();
+    r = 0.5 * thread.material.collisionDiameter;
+    thread.length = 0.02;
+    thread.segments = 20;
+    thread.start = Vec3(-0.01, 0, g.shaftRadius + r);
+    world.createThread(thread);
+  }
+};
+
 // A 2 cm thread lying across a driver's horizontal 8 mm shaft (axis y), under gravity; the
 // shaft rises at its 0.1 m/s speed limit (a target 1 m above): the thread is lifted with it,
 // never through it, and where it touches it moves with the shaft.
 TEST(MovingContact, ThreadOnARisingCapsuleIsLifted) {
-  WorldDef w;
-  World world(w);
-  InstrumentDef def;
-  def.maxSpeed = 0.1;
-  def.pose.orientation = test::jawFrame(Vec3::UnitY(), Vec3::UnitZ());
-  // The shaft's middle crosses y = 0: it spans local x in [-jaw - r - length, -jaw - r].
+  ThreadOnShaft scene(0.1);
+  World& world = scene.world;
+  const InstrumentDef& def = scene.def;
   const InstrumentGeometry& g = def.geometry;
-  def.pose.tip = Vec3(0, g.jawLength + g.shaftRadius + 0.5 * g.shaftLength, 0);
-  const int driver = world.addInstrument(def);
-
-  ThreadDef d;
-  d.material = test::vicryl30();
-  const Real r = 0.5 * d.material.collisionDiameter;
-  d.length = 0.02;
-  d.segments = 20;
-  d.start = Vec3(-0.01, 0, g.shaftRadius + r);
-  world.createThread(d);
+  const ThreadDef& d = scene.thread;
+  const Real r = scene.r;
+  const int driver = scene.driver;
+  const WorldDef& w = world.def();
   InstrumentPose up = def.pose;
   up.tip.z() += 1;
   world.setInstrumentTarget(driver, up);
@@ -64,21 +80,11 @@ TEST(MovingContact, ThreadOnARisingCapsuleIsLifted) {
 // along until it moves with the surface (at most mu g = 2.9 m/s^2: 17 ms to catch up), then it
 // rides without sliding.
 TEST(MovingContact, FrictionDragsTheThreadAlongASlidingCapsule) {
-  WorldDef w;
-  World world(w);
-  InstrumentDef def;
-  def.maxSpeed = 0.05;
-  def.pose.orientation = test::jawFrame(Vec3::UnitY(), Vec3::UnitZ());
-  const InstrumentGeometry& g = def.geometry;
-  def.pose.tip = Vec3(0, g.jawLength + g.shaftRadius + 0.5 * g.shaftLength, 0);
-  const int driver = world.addInstrument(def);
-  ThreadDef d;
-  d.material = test::vicryl30();
-  const Real r = 0.5 * d.material.collisionDiameter;
-  d.length = 0.02;
-  d.segments = 20;
-  d.start = Vec3(-0.01, 0, g.shaftRadius + r);
-  world.createThread(d);
+  ThreadOnShaft scene(0.05);
+  World& world = scene.world;
+  const InstrumentDef& def = scene.def;
+  const int driver = scene.driver;
+  const WorldDef& w = world.def();
   InstrumentPose along = def.pose;
   along.tip.y() += 1;
   world.setInstrumentTarget(driver, along);
