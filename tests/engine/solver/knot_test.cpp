@@ -11,24 +11,21 @@
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
 #include "engine/topology/knot_invariants.h"
+#include "engine/topology/thread_curve.h"
+#include "tests/engine/scene/scene_test_support.h"
 
 namespace engine {
 namespace {
 
-KnotInvariants knotOf(const Thread& t) {
-  std::vector<Vec3> points;
-  for (const ThreadNode& n : t.nodes()) points.push_back(n.x);
-  return openCurveInvariants(points);
-}
+KnotInvariants knotOf(const Thread& t) { return openCurveInvariants(threadCenterline(t, 1)); }
 
 // The knot as given, with a straight rest shape, stores about 1e-4 J of bending energy in a few
 // milligrams of thread: released at once it springs open at tens of m/s in its first step and
 // the strands pass through each other. Started stress-free and relaxed over 0.4 s
 // (ThreadDef::shapeRelaxTime) it settles into a loose knot of the stiff thread, held by contact.
 TEST(Knot, PreTiedKnotRelaxesIntoALooseKnotOfTheRealThread) {
-  const SceneLoad load = loadScene("assets/scenes/knot-relax.yaml");
-  ASSERT_TRUE(load.scene.has_value());
-  const Scene& scene = *load.scene;
+  const Scene scene = test::loadOk("assets/scenes/knot-relax.yaml");
+  ASSERT_EQ(scene.threads.size(), 1u);
   World world(scene.world);
   world.createThread(scene.threads[0]);
   const KnotInvariants before = knotOf(world.threads()[0]);
@@ -55,9 +52,8 @@ TEST(Knot, PreTiedKnotRelaxesIntoALooseKnotOfTheRealThread) {
 
 // The contrast: the same knot with its straight rest shape from the first step does not survive.
 TEST(Knot, PreTiedKnotReleasedAtOnceSpringsOpen) {
-  const SceneLoad load = loadScene("assets/scenes/knot-relax.yaml", {"thread.shape_relax_time=0"});
-  ASSERT_TRUE(load.scene.has_value());
-  const Scene& scene = *load.scene;
+  const Scene scene = test::loadOk("assets/scenes/knot-relax.yaml", {"thread.shape_relax_time=0"});
+  ASSERT_EQ(scene.threads.size(), 1u);
   World world(scene.world);
   world.createThread(scene.threads[0]);
   const KnotInvariants before = knotOf(world.threads()[0]);
@@ -78,11 +74,9 @@ struct Tightening {
 };
 
 Tightening tighten(const std::vector<std::string>& overrides) {
-  const SceneLoad load = loadScene("assets/scenes/knot-tighten.yaml", overrides);
-  EXPECT_TRUE(load.scene.has_value());
+  const Scene scene = test::loadOk("assets/scenes/knot-tighten.yaml", overrides);
   Tightening out;
-  if (!load.scene) return out;
-  const Scene& scene = *load.scene;
+  if (scene.threads.size() != 1) return out;
   World world(scene.world);
   world.createThread(scene.threads[0]);
   out.radius = 0.5 * scene.threads[0].material.collisionDiameter;
@@ -116,7 +110,7 @@ TEST(Knot, TightensTo10NAndStaysTheSameKnotInTheRealThread) {
   EXPECT_LT(t.penetration, 0.1 * t.radius);
   // No jitter: held at 10 N the knot comes to rest; its kinetic energy never climbs back above
   // where the hold began and ends below it.
-  EXPECT_LE(t.holdPeakEnergy, t.holdStartEnergy * 1.01 + 1e-15);
+  EXPECT_LE(t.holdPeakEnergy, t.holdStartEnergy * 1.01 + 1e-20);  // measured: the peak is the start
   EXPECT_LT(t.holdEndEnergy, t.holdStartEnergy);
 }
 
@@ -130,7 +124,7 @@ TEST(Knot, TightensTo10NAndStaysTheSameKnotWithThePapersParameters) {
   EXPECT_TRUE(t.after.sameKnot(t.before));
   EXPECT_GT(t.maxTension, 9.9);
   EXPECT_LT(t.penetration, 0.1 * t.radius);
-  EXPECT_LE(t.holdPeakEnergy, t.holdStartEnergy * 1.01 + 1e-15);
+  EXPECT_LE(t.holdPeakEnergy, t.holdStartEnergy * 1.01 + 1e-20);  // measured: the peak is the start
   EXPECT_LT(t.holdEndEnergy, t.holdStartEnergy);
 }
 
@@ -138,9 +132,8 @@ TEST(Knot, TightensTo10NAndStaysTheSameKnotWithThePapersParameters) {
 // step through the knot. Measured: still the left trefoil, no NaN; the deepest self-penetration
 // is 1.02e-4 m (0.82 r), for 2 steps while the strands sweep, and 2.5e-6 m (2% of r) once held.
 TEST(Knot, FastPullOfTheKnotStaysStable) {
-  const SceneLoad load = loadScene("assets/scenes/knot-fast-pull.yaml");
-  ASSERT_TRUE(load.scene.has_value());
-  const Scene& scene = *load.scene;
+  const Scene scene = test::loadOk("assets/scenes/knot-fast-pull.yaml");
+  ASSERT_EQ(scene.threads.size(), 1u);
   World world(scene.world);
   world.createThread(scene.threads[0]);
   const Real radius = 0.5 * scene.threads[0].material.collisionDiameter;

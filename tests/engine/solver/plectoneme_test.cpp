@@ -8,21 +8,18 @@
 
 #include "engine/scene/scene.h"
 #include "engine/solver/world.h"
+#include "engine/topology/thread_curve.h"
 #include "engine/topology/writhe.h"
+#include "tests/engine/scene/scene_test_support.h"
 
 namespace engine {
 namespace {
 
-Real threadWrithe(const World& world) {
-  std::vector<Vec3> points;
-  for (const ThreadNode& n : world.threads()[0].nodes()) points.push_back(n.x);
-  return writhe(points, false);
-}
+Real threadWrithe(const World& world) { return writhe(threadCenterline(world.threads()[0], 1), false); }
 
 TEST(Plectoneme, TwistedSlackThreadWindsRoundItselfWithoutPassingThrough) {
-  const SceneLoad load = loadScene("assets/scenes/plectoneme.yaml");
-  ASSERT_TRUE(load.scene.has_value());
-  const Scene& scene = *load.scene;
+  const Scene scene = test::loadOk("assets/scenes/plectoneme.yaml");
+  ASSERT_EQ(scene.threads.size(), 1u);
   World world(scene.world);
   world.createThread(scene.threads[0]);
   const Real radius = 0.5 * scene.threads[0].material.collisionDiameter;
