@@ -46,6 +46,14 @@ int curvePointEntries(const Thread& t, const CurveLocation& at, const Vec3& d, R
 
 }  // namespace
 
+World::Row World::contactRow(const Contact& c, const CurveLocation& a, const CurveLocation& b, const Vec3& d,
+                             bool polyline) const {
+  Row row;
+  row.count = curvePointEntries(threads_[a.thread], a, d, 1, polyline, row.entries);
+  if (c.threadThread()) row.count += curvePointEntries(threads_[b.thread], b, d, -1, polyline, row.entries + 2);
+  return row;
+}
+
 std::pair<Vec3, Vec3> World::contactTangents(const Contact& c) const {
   // The first tangent follows thread a, so that sliding along the thread meets the friction
   // pyramid's face, not its corner.
@@ -227,11 +235,7 @@ void World::buildRows(Real h) {
     const Vec3 dirs[3] = {c.normal, t1, t2};
     const auto found = warmStart_.find(c.key());
     for (int d = 0; d < 3; ++d) {
-      Row row;
-      row.count = curvePointEntries(threads_[c.a.thread], c.a, dirs[d], 1, cs.polyline, row.entries);
-      if (c.threadThread())
-        row.count += curvePointEntries(threads_[c.b.thread], c.b, dirs[d], -1, cs.polyline, row.entries + 2);
-      rows_.push_back(row);
+      rows_.push_back(contactRow(c, c.a, c.b, dirs[d], cs.polyline));
       kind.push_back(d == 0 ? RowKind::Normal : RowKind::Tangent);
       // A separated contact may close its gap within the step (no tunnelling); a penetrating one
       // may not go deeper. Pushing it out is the end-of-step projection's (projectContacts): a
@@ -659,11 +663,7 @@ void World::projectContacts(const WorldDef& def) {
     const Vec3 t1 = e.normal.unitOrthogonal();
     const Vec3 dirs[3] = {e.normal, t1, e.normal.cross(t1)};
     for (int d = 0; d < 3; ++d) {
-      Row row;
-      row.count = curvePointEntries(threads_[c.a.thread], e.a, dirs[d], 1, cs.polyline, row.entries);
-      if (c.threadThread())
-        row.count += curvePointEntries(threads_[c.b.thread], e.b, dirs[d], -1, cs.polyline, row.entries + 2);
-      rows.push_back(row);
+      rows.push_back(contactRow(c, e.a, e.b, dirs[d], cs.polyline));
       kind.push_back(d == 0 ? RowKind::Normal : RowKind::Tangent);
       target.push_back(d > 0 ? 0 : e.gap >= 0 ? -e.gap : -cs.stabilization * e.gap);
       friction.push_back(d == 0 ? c.friction : 0);

@@ -109,9 +109,12 @@ class World {
   static StepReport merge(const StepReport& a, const StepReport& b);
   void buildRows(Real h);
   std::pair<Vec3, Vec3> contactTangents(const Contact& c) const;
+  struct Row;
+  // The row d . (p_a(u) - p_b(v)) of a contact at the curve points a and b (b only between
+  // threads; a shape is still).
+  Row contactRow(const Contact& c, const CurveLocation& a, const CurveLocation& b, const Vec3& d, bool polyline) const;
   void solveContacts(const WorldDef& def, StepReport& report);
   // The rows' Delassus operator W = J K^-1 J^T and each thread's responses to them.
-  struct Row;
   struct RowResponses {
     std::vector<std::vector<int>> rowsOf;  // per thread: the rows that touch it
     std::vector<std::vector<Eigen::Matrix<Real, 6, Eigen::Dynamic>>> dv;  // per thread and node
