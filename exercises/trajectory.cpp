@@ -31,6 +31,17 @@ T threePointSlope(const T& before, const T& after, double dtBefore, double dtAft
   return (before * dtAfter + after * dtBefore) / (dtBefore + dtAfter);
 }
 
+// The Catmull-Rom slope of one coordinate made monotone (Fritsch and Carlson, SIAM J. Numer.
+// Anal. 17, 1980): zero where the keys turn back or rest (a repeated pose is a stop, not a pass),
+// and at most 3 times either side's secant, so no interval leaves the range of its two keys. An
+// instrument never swings past a key it was sent to: next to tissue that matters.
+double monotoneSlope(double before, double after, double dtBefore, double dtAfter) {
+  if (before * after <= 0) return 0;
+  const double m = threePointSlope(before, after, dtBefore, dtAfter);
+  const double limit = 3 * std::min(std::abs(before), std::abs(after));
+  return std::abs(m) > limit ? std::copysign(limit, m) : m;
+}
+
 class TrajectoryParser {
  public:
   TrajectoryParser(const std::string& file, std::vector<engine::ConfigError>& errors) : reader_(file, errors) {}
@@ -184,13 +195,16 @@ void Trajectory::prepare(Track& t) {
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Keyframe &a = t.keys[i - 1], &b = t.keys[i], &c = t.keys[i + 1];
     const double dtBefore = b.time - a.time, dtAfter = c.time - b.time;
-    t.velocity[i] = threePointSlope<Vec3>((b.target.position - a.target.position) / dtBefore,
-                                          (c.target.position - b.target.position) / dtAfter, dtBefore, dtAfter);
+    const Vec3 before = (b.target.position - a.target.position) / dtBefore;
+    const Vec3 after = (c.target.position - b.target.position) / dtAfter;
+    for (int d = 0; d < 3; ++d) t.velocity[i][d] = monotoneSlope(before[d], after[d], dtBefore, dtAfter);
     // The relative rotations' axes are the same in the frames at both of their ends, so both
     // slopes are body-frame angular velocities at key i.
-    const Vec3 wBefore = engine::logQuat(a.target.orientation.conjugate() * b.target.orientation) / dtBefore;
-    const Vec3 wAfter = engine::logQuat(b.target.orientation.conjugate() * c.target.orientation) / dtAfter;
-    t.angularVelocity[i] = threePointSlope<Vec3>(wBefore, wAfter, dtBefore, dtAfter);
+    const Vec3 turnBefore = engine::logQuat(a.target.orientation.conjugate() * b.target.orientation);
+    const Vec3 turnAfter = engine::logQuat(b.target.orientation.conjugate() * c.target.orientation);
+    // A held orientation on either side is a stop, as for the position (1e-9 rad: rounding).
+    const bool held = turnBefore.norm() < 1e-9 || turnAfter.norm() < 1e-9;
+    t.angularVelocity[i] = held ? Vec3::Zero() : threePointSlope<Vec3>(turnBefore / dtBefore, turnAfter / dtAfter, dtBefore, dtAfter);
   }
 }
 

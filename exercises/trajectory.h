@@ -32,9 +32,12 @@ struct Keyframe {
 
 // Interpolation between an instrument's keys, each evaluated on one key interval:
 //  - position: cubic Hermite with Catmull-Rom tangents for uneven times (the slope of the parabola
-//    through the neighbouring keys), zero at the first and last key;
+//    through the neighbouring keys), zero at the first and last key, made monotone per coordinate
+//    (Fritsch-Carlson): zero where a coordinate turns back or rests, so the tip never passes a key
+//    and a repeated key holds it still;
 //  - orientation: the cumulative cubic Bezier quaternion curve of Kim, Kim and Shin (SIGGRAPH 1995)
-//    with angular velocities chosen the same way (zero at the ends): C1 in angular velocity;
+//    with angular velocities chosen the same way (zero at the ends and next to a held orientation):
+//    C1 in angular velocity;
 //  - jaw: smoothstep between keys (zero rate at every key).
 // Before the first key and after the last one the target is held, so the motion is C1 there too.
 class Trajectory {

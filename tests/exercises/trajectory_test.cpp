@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "engine/math/so3.h"
 
@@ -102,19 +105,71 @@ TEST(Trajectory, ContinuouslyDifferentiableAtKeys) {
   }
 }
 
-// The motion really moves between keys: the Catmull-Rom tangent at an inner key is the slope of
-// the parabola through its neighbours, and the angular velocity there is not zero.
-TEST(Trajectory, InnerKeysHaveCatmullRomTangents) {
+// The motion really moves between keys: at an inner key a coordinate that keeps going has the
+// Catmull-Rom tangent (the slope of the parabola through its neighbours), one that turns back
+// there (y) or starts there (z) has none, and the angular velocity there is not zero.
+TEST(Trajectory, InnerKeysHaveCatmullRomTangentsUnlessACoordinateTurns) {
   const Trajectory tr = parseOk(kFourKeys);
   const double h = 1e-6, t = 0.7;
   const Vec3 v = (tr.sample(Instrument::LeftDriver, t + h).position - tr.sample(Instrument::LeftDriver, t - h).position) /
                  (2 * h);
   const Vec3 before = Vec3(0.01, 0.02, 0) / 0.7, after = (Vec3(0.03, 0.01, 0.02) - Vec3(0.01, 0.02, 0)) / 0.8;
-  const Vec3 expected = (before * 0.8 + after * 0.7) / 1.5;
-  EXPECT_LT((v - expected).norm(), 1e-6) << v.transpose();
+  EXPECT_NEAR(v.x(), (before.x() * 0.8 + after.x() * 0.7) / 1.5, 1e-6);
+  EXPECT_NEAR(v.y(), 0, 1e-6);
+  EXPECT_NEAR(v.z(), 0, 1e-6);
   EXPECT_GT(angularVelocity(tr, t, h).norm(), 0.1);
   // Zero rates at the first and last keys.
   EXPECT_LT(angularVelocity(tr, 3.0 - 1e-7, 1e-7).norm(), 1e-3);
+}
+
+// Keys far apart in time after a quick move: Catmull-Rom's tangent at the arrival (the parabola
+// through a long hold) would carry the tip 4 cm past the key it was sent to and back. A repeated
+// key holds the instrument still, and no coordinate leaves the range of the two keys around it.
+TEST(Trajectory, ARepeatedKeyHoldsAndNothingOvershoots) {
+  const Trajectory tr = parseOk(R"(keyframes:
+  - {time: 0.0, instrument: left_driver, position: [0, 0, 0], orientation: {axis: [0, 0, 1], angle: 0}, jaw: 0.6}
+  - {time: 0.5, instrument: left_driver, position: [0.03, 0, 0.01], orientation: {axis: [0, 0, 1], angle: 1.0}, jaw: 0.6}
+  - {time: 5.0, instrument: left_driver, position: [0.03, 0, 0.01], orientation: {axis: [0, 0, 1], angle: 1.0}, jaw: 0.0}
+  - {time: 5.6, instrument: left_driver, position: [0.02, 0.01, 0.04], orientation: {axis: [0, 0, 1], angle: 0.2}, jaw: 0.0}
+  - {time: 6.0, instrument: left_driver, position: [0.025, 0.012, 0.05], orientation: {axis: [0, 0, 1], angle: 0.3}, jaw: 0.0}
+)");
+  const std::vector<Keyframe>& keys = tr.keyframes(Instrument::LeftDriver);
+  for (double t = 0.5; t <= 5.0; t += 0.01) {
+    const InstrumentTarget s = tr.sample(Instrument::LeftDriver, t);
+    EXPECT_LT((s.position - keys[1].target.position).norm(), 1e-15) << t;  // rounding of the Hermite basis
+    EXPECT_NEAR(std::abs(s.orientation.dot(keys[1].target.orientation)), 1.0, 1e-12) << t;
+  }
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k)
+    for (int i = 0; i <= 100; ++i) {
+      const double t = keys[k].time + (keys[k + 1].time - keys[k].time) * i / 100;
+      const Vec3 p = tr.sample(Instrument::LeftDriver, t).position;
+      const Vec3 lo = keys[k].target.position.cwiseMin(keys[k + 1].target.position);
+      const Vec3 hi = keys[k].target.position.cwiseMax(keys[k + 1].target.position);
+      EXPECT_TRUE((p.array() >= lo.array() - 1e-15).all() && (p.array() <= hi.array() + 1e-15).all())
+          << "t = " << t << ": " << p.transpose();
+    }
+}
+
+// Keys 30 degrees apart round a circle: the monotone tangents keep the path within 0.5% of the
+// radius (measured 0.17%, as with plain Catmull-Rom: a coordinate turns back only at keys where
+// its Catmull-Rom slope is zero anyway).
+TEST(Trajectory, KeysRoundACircleStayNearIt) {
+  std::string text = "keyframes:\n";
+  const double r = 0.01;
+  for (int k = 0; k <= 24; ++k) {
+    const double a = 2 * 3.14159265358979 * k / 12;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "  - {time: %.3f, instrument: left_driver, position: [%.9f, %.9f, 0], orientation: {axis: [0, 0, 1], "
+                  "angle: 0}, jaw: 0}\n",
+                  0.1 * k, r * std::cos(a), r * std::sin(a));
+    text += line;
+  }
+  const Trajectory tr = parseOk(text);
+  double worst = 0;
+  for (double t = 0.2; t <= 2.2; t += 0.001)
+    worst = std::max(worst, std::abs(tr.sample(Instrument::LeftDriver, t).position.norm() - r));
+  EXPECT_LT(worst, 0.005 * r);
 }
 
 TEST(Trajectory, SmoothstepJaw) {
