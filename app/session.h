@@ -35,6 +35,8 @@ class Session {
   virtual std::optional<Bounds> focus() const { return std::nullopt; }
   // Whether the left and right hands' targets hold the thread now (the window shows it).
   virtual std::array<bool, 2> holding() const = 0;
+  // An exercise's state so far (knot, phase, score), for the window's panel; nothing for a scene.
+  virtual std::optional<exercises::ExerciseOutcome> exerciseOutcome() const { return std::nullopt; }
 };
 
 class SceneSession : public Session {
@@ -70,6 +72,7 @@ class ExerciseSession : public Session {
   // the instruments work (the whole dome is 18 cm wide).
   std::optional<Bounds> focus() const override;
   std::array<bool, 2> holding() const override;
+  std::optional<exercises::ExerciseOutcome> exerciseOutcome() const override { return exercise_->outcome(); }
   const exercises::FrsDomeKnotExercise& exercise() const { return *exercise_; }
 
  private:

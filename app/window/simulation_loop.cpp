@@ -97,10 +97,11 @@ std::array<bool, 2> SimulationLoop::holding() const {
   return holding_;
 }
 
-bool SimulationLoop::latest(WorldSnapshot& out) {
+bool SimulationLoop::latest(WorldSnapshot& out, std::optional<exercises::ExerciseOutcome>* exercise) {
   std::lock_guard lock(snapshotMutex_);
   if (frontVersion_ == takenVersion_) return false;
   out = front_;
+  if (exercise) *exercise = frontExercise_;
   takenVersion_ = frontVersion_;
   return true;
 }
@@ -145,8 +146,10 @@ void SimulationLoop::publish() {
   back_.lastStep = last;
   back_.stepMs = lastStepMs_;
   back_.breaks = breaks;
+  backExercise_ = session_->exerciseOutcome();
   std::lock_guard lock(snapshotMutex_);
   std::swap(front_, back_);
+  std::swap(frontExercise_, backExercise_);
   ++frontVersion_;
 }
 

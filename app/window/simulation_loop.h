@@ -64,9 +64,9 @@ class SimulationLoop {
   std::string finishRecording();
   std::int64_t recordedSteps() const { return recorder_ ? recorder_->stepCount() : 0; }
 
-  // Copies the latest snapshot into `out` if a newer one was published since `out` was taken;
-  // returns whether it did.
-  bool latest(WorldSnapshot& out);
+  // Copies the latest snapshot into `out` (and, if asked, the exercise's state at that moment
+  // into `exercise`) if a newer one was published since `out` was taken; returns whether it did.
+  bool latest(WorldSnapshot& out, std::optional<exercises::ExerciseOutcome>* exercise = nullptr);
   LoopStats stats() const;
   // The run report of the session since the last reset (call after stop(), which completes it
   // with the final state, metrics and, for an exercise, its outcome).
@@ -111,6 +111,7 @@ class SimulationLoop {
   // Double buffer: the physics fills back_ without a lock and swaps it in under the lock.
   mutable std::mutex snapshotMutex_;
   WorldSnapshot front_, back_;
+  std::optional<exercises::ExerciseOutcome> frontExercise_, backExercise_;  ///< with the snapshot
   std::uint64_t frontVersion_ = 0;
   std::uint64_t takenVersion_ = 0;
 

@@ -16,6 +16,43 @@ void row(const char* label, const char* fmt, double value) {
   ImGui::Text(fmt, value);
 }
 
+// The exercise's goals as the knot recogniser reads them from the thread, its faults, the score
+// (nothing until complete, as in FLS/FRS; the penalties so far meanwhile) and the last events.
+void drawExercise(const exercises::ExerciseOutcome& o) {
+  if (!ImGui::CollapsingHeader("Exercise", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const ImVec4 good(0.45f, 0.9f, 0.45f, 1), bad(1, 0.4f, 0.3f, 1);
+  const char* phase = exercises::knotPhaseName(o.phase);
+  if (o.phase == exercises::KnotPhase::Complete)
+    ImGui::TextColored(good, "%s in %.1f s", phase, o.completionTime);
+  else if (o.phase == exercises::KnotPhase::TimedOut)
+    ImGui::TextColored(bad, "%s", phase);
+  else
+    ImGui::Text("%s", phase);
+  ImGui::TextDisabled("%s", o.threaded ? "through both eyelets" : "not through both eyelets");
+  ImGui::Text("knot: %s", engine::surgicalKnotClassName(o.knotClass));
+  for (std::size_t i = 0; i < o.throws.size(); ++i) {
+    const engine::Throw& t = o.throws[i];
+    ImGui::BulletText("%s %s-handed (%.1f turns)", t.isDouble ? "double" : "single",
+                      t.handedness == engine::Handedness::Right ? "right" : "left", t.turns);
+  }
+  if (!o.throws.empty())
+    ImGui::TextDisabled("knot radius %.1f r%s%s", o.tightness, o.tight ? ", tight" : "", o.airKnot ? ", in the air" : "");
+  if (o.loops > 0 || o.ruptures > 0 || o.cutsBeforeTied > 0)
+    ImGui::TextColored(bad, "loops %d, breaks %d, cuts before tied %d", o.loops, o.ruptures, o.cutsBeforeTied);
+  ImGui::TextDisabled("tails cut %d", o.tailCuts);
+  const exercises::ExerciseScore& sc = o.score;
+  if (sc.complete)
+    ImGui::TextColored(good, "score %.1f", sc.total);
+  else
+    ImGui::TextDisabled("score when complete; penalties so far %.1f",
+                        sc.metrics.penalties() + sc.airKnot + sc.loops + sc.cutBeforeTied);
+  const std::size_t shown = std::min<std::size_t>(o.events.size(), 3);
+  for (std::size_t i = o.events.size() - shown; i < o.events.size(); ++i) {
+    const exercises::KnotEvent& e = o.events[i];
+    ImGui::TextDisabled("%6.2f s %s %s", e.time, exercises::knotEventName(e.kind), e.detail.c_str());
+  }
+}
+
 }  // namespace
 
 PanelActions drawPanel(const WorldSnapshot& snapshot, PanelState& s) {
@@ -58,6 +95,7 @@ PanelActions drawPanel(const WorldSnapshot& snapshot, PanelState& s) {
     ImGui::PlotLines("##history", s.tensionHistory.data(), static_cast<int>(s.tensionHistory.size()), 0,
                      "last 5 s", 0.0f, static_cast<float>(std::max(rupture, 1e-3)), ImVec2(-1, 42));
   if (snapshot.breaks > 0) ImGui::TextColored(ImVec4(1, 0.35f, 0.3f, 1), "thread broken (%d)", snapshot.breaks);
+  if (s.exercise) drawExercise(*s.exercise);
 
   // Material.
   if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen) && !snapshot.threads.empty()) {

@@ -1,9 +1,10 @@
 #pragma once
 // The trainer's Dear ImGui panel: session controls, colour cues (tension, instrument and
-// obstacle force, needle load), the material, solver statistics, the live tension gauge and the
-// instruments' contact forces. Draws with ImGui; returns what the user asked for.
+// obstacle force, needle load), the material, solver statistics, the live tension gauge, the
+// instruments' contact forces and, in an exercise, its goals so far: phase, knot, faults, score. Draws with ImGui; returns what the user asked for.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "app/render/renderer.h"
 #include "app/render/snapshot.h"
 #include "app/window/simulation_loop.h"
+#include "exercises/frs_dome_knot/exercise.h"
 
 namespace app {
 
@@ -31,6 +33,7 @@ struct PanelState {
   UdpStats udp;
   bool recording = false;
   std::vector<float> tensionHistory;  ///< max tension over the last seconds [N]
+  std::optional<exercises::ExerciseOutcome> exercise;  ///< with the snapshot; nothing for a scene
   // Edited.
   double speed = 1.0;
   MotionSettings* motion = nullptr;

@@ -315,7 +315,7 @@ WindowResult runWindowSession(const WindowSource& source, const CliOptions& opti
     loop.setTargets(targets);
     loop.setSpeed(panel.speed);
 
-    loop.latest(snapshot);
+    loop.latest(snapshot, &panel.exercise);
     if (snapshot.time > lastHistoryTime + 0.02 || snapshot.time < lastHistoryTime) {
       history.push_back(static_cast<float>(snapshot.maxTension()));
       if (history.size() > 250) history.pop_front();

@@ -1,5 +1,6 @@
 // The window's physics loop records what it applied: a session whose targets change at
-// wall-clock moments replays bit for bit from its recording.
+// wall-clock moments replays bit for bit from its recording. It publishes an exercise's state
+// with each snapshot, for the panel.
 
 #include "app/window/simulation_loop.h"
 
@@ -13,6 +14,7 @@
 
 #include "app/input/target_driver.h"
 #include "engine/scene/scene.h"
+#include "exercises/frs_dome_knot/config.h"
 #include "exercises/recording.h"
 
 namespace app {
@@ -72,6 +74,56 @@ TEST(simulation_loop, RecordsTheTargetsItApplied) {
   for (const engine::ThreadDef& t : load.scene->threads) still.createThread(t);
   for (int i = 0; i < 1500; ++i) still.step();
   EXPECT_NE(still.stateHash(), rec.hashes.back().hash);
+}
+
+// Runs the loop to `stopAt` of simulated time (20 s of wall time at most) and returns the last
+// snapshot, with the exercise state published with it.
+WorldSnapshot runTo(SimulationLoop& loop, double stopAt, std::optional<exercises::ExerciseOutcome>& exercise) {
+  loop.start();
+  WorldSnapshot snapshot;
+  const auto begin = std::chrono::steady_clock::now();
+  while (snapshot.time < stopAt - 1e-9 && std::chrono::steady_clock::now() - begin < std::chrono::seconds(20)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    loop.latest(snapshot, &exercise);
+  }
+  loop.stop();
+  return snapshot;
+}
+
+// The exercise's state reaches the panel with the snapshot it belongs to: at 0.2 s the suture
+// lies through both eyelets as it starts (the first reading, at 0.05 s, says so), no throw, no
+// score yet. A scene publishes none.
+TEST(simulation_loop, PublishesTheExerciseStateWithTheSnapshot) {
+  const std::string file = "assets/exercises/frs-dome-knot.yaml";
+  const exercises::FrsDomeKnotLoad load = exercises::loadFrsDomeKnotConfig(file);
+  ASSERT_TRUE(load.config);
+  const double stopAt = 0.2;
+  SimulationLoop loop(
+      [&] {
+        std::string error;
+        std::unique_ptr<exercises::FrsDomeKnotExercise> ex = exercises::FrsDomeKnotExercise::create(*load.config, error);
+        EXPECT_TRUE(ex) << error;
+        return std::make_unique<ExerciseSession>(std::move(ex), file);
+      },
+      stopAt, stopAt);
+  std::optional<exercises::ExerciseOutcome> exercise;
+  const WorldSnapshot snapshot = runTo(loop, stopAt, exercise);
+  EXPECT_NEAR(snapshot.time, stopAt, 1e-9);
+  ASSERT_TRUE(exercise);
+  EXPECT_EQ(exercise->phase, exercises::KnotPhase::Threaded);
+  EXPECT_TRUE(exercise->threaded);
+  EXPECT_TRUE(exercise->throws.empty());
+  ASSERT_FALSE(exercise->events.empty());
+  EXPECT_EQ(exercise->events.front().kind, exercises::KnotEventKind::Threaded);
+  EXPECT_NEAR(exercise->events.front().time, 0.05, 1e-9);
+  EXPECT_FALSE(exercise->score.complete);
+
+  const engine::SceneLoad scene = engine::loadScene("assets/scenes/pendulum.yaml", {"thread.segments=10"});
+  ASSERT_TRUE(scene.scene);
+  SimulationLoop sceneLoop(*scene.scene, 0.1);
+  std::optional<exercises::ExerciseOutcome> none = exercises::ExerciseOutcome{};
+  runTo(sceneLoop, 0.1, none);
+  EXPECT_FALSE(none);
 }
 
 }  // namespace
