@@ -37,12 +37,14 @@ void SimulationLoop::rebuild() {
   session_ = makeSession_();
   report_ = std::make_unique<RunReport>(session_->makeReport(reportDuration_));
   reportDone_ = false;
-  restTargets_ = session_->restingTargets();
+  const exercises::InstrumentTargets rest = session_->restingTargets();
   for (const Hand h : {Hand::Left, Hand::Right})
-    initialTargets_[static_cast<int>(h)] = restTargets_[static_cast<int>(instrumentOf(h))];
+    initialTargets_[static_cast<int>(h)] = rest[static_cast<int>(instrumentOf(h))];
   {
     std::lock_guard lock(targetMutex_);
     targets_ = initialTargets_;
+    rightHand_ = exercises::Instrument::RightDriver;
+    applied_ = rest;
   }
   if (recorder_) {
     // The session starts over, and so does its recording.
@@ -87,9 +89,15 @@ void SimulationLoop::stop() {
   }
 }
 
-void SimulationLoop::setTargets(const TargetPair& targets) {
+void SimulationLoop::setTargets(const TargetPair& targets, exercises::Instrument rightHand) {
   std::lock_guard lock(targetMutex_);
   targets_ = targets;
+  rightHand_ = rightHand;
+}
+
+InstrumentTarget SimulationLoop::appliedTarget(exercises::Instrument i) const {
+  std::lock_guard lock(targetMutex_);
+  return applied_[static_cast<int>(i)];
 }
 
 std::array<bool, 2> SimulationLoop::holding() const {
@@ -112,15 +120,14 @@ LoopStats SimulationLoop::stats() const {
 }
 
 void SimulationLoop::stepOnce() {
-  TargetPair targets;
+  exercises::InstrumentTargets all;
   {
     std::lock_guard lock(targetMutex_);
-    targets = targets_;
+    all = applied_;
+    all[static_cast<int>(instrumentOf(Hand::Left))] = targets_[static_cast<int>(Hand::Left)];
+    all[static_cast<int>(rightHand_)] = targets_[static_cast<int>(Hand::Right)];
+    applied_ = all;
   }
-  // The hands drive the needle drivers; the scissors stay at rest.
-  exercises::InstrumentTargets all = restTargets_;
-  for (const Hand h : {Hand::Left, Hand::Right})
-    all[static_cast<int>(instrumentOf(h))] = targets[static_cast<int>(h)];
   const auto start = Clock::now();
   const engine::StepReport step = session_->step(all);
   lastStepMs_ = 1e3 * seconds(Clock::now() - start);

@@ -51,8 +51,12 @@ class SimulationLoop {
   void setSpeed(double speed) { speed_ = speed; }
   double speed() const { return speed_; }
 
-  // The input side: the targets the physics applies from its next step on.
-  void setTargets(const TargetPair& targets);
+  // The input side: the targets the physics applies from its next step on, and the instrument
+  // the right hand drives (the right needle driver, or the scissors in its place, as a console
+  // swaps an arm). An instrument no hand drives keeps its last target.
+  void setTargets(const TargetPair& targets, exercises::Instrument rightHand = exercises::Instrument::RightDriver);
+  // The target last applied to an instrument: where a hand picks it up when swapped to it.
+  InstrumentTarget appliedTarget(exercises::Instrument i) const;
   TargetPair initialTargets() const { return initialTargets_; }
   std::array<bool, 2> holding() const;
 
@@ -90,7 +94,6 @@ class SimulationLoop {
   std::unique_ptr<RunReport> report_;
   bool reportDone_ = false;
   TargetPair initialTargets_;
-  exercises::InstrumentTargets restTargets_{};  ///< what the hands do not drive (the scissors)
   std::string recordPath_;
   exercises::RecordingHeader recordHeader_;
   std::unique_ptr<exercises::RecordingWriter> recorder_;
@@ -106,6 +109,8 @@ class SimulationLoop {
 
   mutable std::mutex targetMutex_;
   TargetPair targets_;
+  exercises::Instrument rightHand_ = exercises::Instrument::RightDriver;
+  exercises::InstrumentTargets applied_{};  ///< every instrument's target in the last step
   std::array<bool, 2> holding_{false, false};
 
   // Double buffer: the physics fills back_ without a lock and swaps it in under the lock.

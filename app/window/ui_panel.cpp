@@ -148,8 +148,10 @@ PanelActions drawPanel(const WorldSnapshot& snapshot, PanelState& s) {
   if (ImGui::CollapsingHeader("Instruments")) {
     for (int h = 0; h < 2; ++h) {
       const bool sel = static_cast<int>(s.selected) == h;
-      ImGui::TextColored(toImGui(h == 0 ? s.cues->leftTargetColor : s.cues->rightTargetColor), "%s %s%s",
-                         sel ? ">" : " ", h == 0 ? "left" : "right", s.holding[h] ? "  holding the thread" : "");
+      const bool scissors = h == 1 && s.rightOnScissors;
+      ImGui::TextColored(toImGui(h == 0 ? s.cues->leftTargetColor : s.cues->rightTargetColor), "%s %s%s%s",
+                         sel ? ">" : " ", h == 0 ? "left" : "right", scissors ? " (scissors)" : "",
+                         !scissors && s.holding[h] ? "  holding the thread" : "");
     }
     // Each instrument's contact force, in its tip's cue colour.
     for (const InstrumentView& v : snapshot.instruments) {
@@ -166,6 +168,7 @@ PanelActions drawPanel(const WorldSnapshot& snapshot, PanelState& s) {
                           static_cast<long long>(s.udp.dropped()));
     ImGui::TextDisabled("1/2 select, right-drag move, wheel depth");
     ImGui::TextDisabled("Q/E W/S A/D wrist, Space jaw, C clutch");
+    if (s.exercise) ImGui::TextDisabled("3 swaps the right hand to the scissors and back");
     ImGui::TextDisabled("left-drag orbit, middle-drag pan, Shift+wheel zoom");
   }
   if (s.recording) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording");

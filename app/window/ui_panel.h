@@ -27,6 +27,7 @@ struct PanelState {
   bool failed = false;
   Hand selected = Hand::Left;
   std::array<bool, 2> holding{false, false};
+  bool rightOnScissors = false;  ///< the right hand drives the scissors (key 3), not its needle driver
   bool clutch = false;
   std::string gamepad;  ///< name of the connected gamepad, empty if none
   int udpPort = 0;      ///< 0: no pose stream

@@ -55,6 +55,7 @@ struct EventQueue {
   std::deque<InputEvent> events;
   bool pauseKey = false;
   bool screenshotKey = false;
+  bool swapKey = false;  ///< 3: the right hand swaps between its needle driver and the scissors
 };
 
 EventQueue& queueOf(GLFWwindow* w) { return *static_cast<EventQueue*>(glfwGetWindowUserPointer(w)); }
@@ -63,6 +64,7 @@ void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (action == GLFW_REPEAT) return;
   if (action == GLFW_PRESS && key == GLFW_KEY_P) queueOf(w).pauseKey = true;
   if (action == GLFW_PRESS && key == GLFW_KEY_F12) queueOf(w).screenshotKey = true;
+  if (action == GLFW_PRESS && key == GLFW_KEY_3) queueOf(w).swapKey = true;
   if (action == GLFW_PRESS && key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
   InputEvent e;
   e.type = action == GLFW_PRESS ? InputEvent::Type::KeyDown : InputEvent::Type::KeyUp;
@@ -221,6 +223,7 @@ WindowResult runWindowSession(const WindowSource& source, const CliOptions& opti
   MotionSettings motion;
   std::array<ConsoleHand, 2> consoles;
   TargetPair targets = loop.initialTargets();
+  exercises::Instrument rightHand = exercises::Instrument::RightDriver;
   RenderOptions renderOptions;
   PanelState panel;
   panel.sceneName = source.name;
@@ -312,7 +315,16 @@ WindowResult runWindowSession(const WindowSource& source, const CliOptions& opti
       sample.clutch |= clutch;
       consoles[p.device].apply(sample, motion.consoleScale, targets[p.device]);
     }
-    loop.setTargets(targets);
+    // 3 swaps the right hand onto the scissors and back, as a console swaps an arm (an exercise
+    // has them); the hand picks the instrument up where it stands.
+    if (queue.swapKey && panel.exercise) {
+      rightHand = rightHand == exercises::Instrument::RightDriver ? exercises::Instrument::Scissors
+                                                                  : exercises::Instrument::RightDriver;
+      target(targets, Hand::Right) = loop.appliedTarget(rightHand);
+      consoles[static_cast<int>(Hand::Right)].reset();
+    }
+    queue.swapKey = false;
+    loop.setTargets(targets, rightHand);
     loop.setSpeed(panel.speed);
 
     loop.latest(snapshot, &panel.exercise);
@@ -339,6 +351,7 @@ WindowResult runWindowSession(const WindowSource& source, const CliOptions& opti
     panel.failed = loop.failed();
     panel.selected = mapper.selected();
     panel.holding = holding;
+    panel.rightOnScissors = rightHand == exercises::Instrument::Scissors;
     panel.clutch = clutch;
     panel.udp = udp.stats();
     panel.tensionHistory.assign(history.begin(), history.end());
@@ -353,6 +366,7 @@ WindowResult runWindowSession(const WindowSource& source, const CliOptions& opti
     if (actions.reset) {
       loop.requestReset();
       targets = loop.initialTargets();
+      rightHand = exercises::Instrument::RightDriver;
       for (ConsoleHand& c : consoles) c.reset();
       history.clear();
     }

@@ -90,24 +90,36 @@ WorldSnapshot runTo(SimulationLoop& loop, double stopAt, std::optional<exercises
   return snapshot;
 }
 
+constexpr const char* kKnotFile = "assets/exercises/frs-dome-knot.yaml";
+
+// The shipped FRS dome knot config, read once; null (and the test failed) when it does not load.
+const exercises::FrsDomeKnotConfig* knotConfig() {
+  static const exercises::FrsDomeKnotLoad load = exercises::loadFrsDomeKnotConfig(kKnotFile);
+  if (!load.config) ADD_FAILURE() << kKnotFile << " does not load";
+  return load.config ? &*load.config : nullptr;
+}
+
+// A loop over a fresh exercise of that config (rebuilt on reset) that pauses at stopAt.
+std::unique_ptr<SimulationLoop> knotLoop(const exercises::FrsDomeKnotConfig& config, double stopAt) {
+  auto factory = [&config] {
+    std::string error;
+    std::unique_ptr<exercises::FrsDomeKnotExercise> ex = exercises::FrsDomeKnotExercise::create(config, error);
+    EXPECT_TRUE(ex) << error;
+    return std::make_unique<ExerciseSession>(std::move(ex), kKnotFile);
+  };
+  return std::make_unique<SimulationLoop>(factory, stopAt, stopAt);
+}
+
 // The exercise's state reaches the panel with the snapshot it belongs to: at 0.2 s the suture
 // lies through both eyelets as it starts (the first reading, at 0.05 s, says so), no throw, no
 // score yet. A scene publishes none.
 TEST(simulation_loop, PublishesTheExerciseStateWithTheSnapshot) {
-  const std::string file = "assets/exercises/frs-dome-knot.yaml";
-  const exercises::FrsDomeKnotLoad load = exercises::loadFrsDomeKnotConfig(file);
-  ASSERT_TRUE(load.config);
+  const exercises::FrsDomeKnotConfig* config = knotConfig();
+  ASSERT_TRUE(config);
   const double stopAt = 0.2;
-  SimulationLoop loop(
-      [&] {
-        std::string error;
-        std::unique_ptr<exercises::FrsDomeKnotExercise> ex = exercises::FrsDomeKnotExercise::create(*load.config, error);
-        EXPECT_TRUE(ex) << error;
-        return std::make_unique<ExerciseSession>(std::move(ex), file);
-      },
-      stopAt, stopAt);
+  const std::unique_ptr<SimulationLoop> loop = knotLoop(*config, stopAt);
   std::optional<exercises::ExerciseOutcome> exercise;
-  const WorldSnapshot snapshot = runTo(loop, stopAt, exercise);
+  const WorldSnapshot snapshot = runTo(*loop, stopAt, exercise);
   EXPECT_NEAR(snapshot.time, stopAt, 1e-9);
   ASSERT_TRUE(exercise);
   EXPECT_EQ(exercise->phase, exercises::KnotPhase::Threaded);
@@ -124,6 +136,46 @@ TEST(simulation_loop, PublishesTheExerciseStateWithTheSnapshot) {
   std::optional<exercises::ExerciseOutcome> none = exercises::ExerciseOutcome{};
   runTo(sceneLoop, 0.1, none);
   EXPECT_FALSE(none);
+}
+
+// Swapped onto the scissors, the right hand drives them from where they stand; its needle driver
+// keeps its last target, and so every recorded step says.
+TEST(simulation_loop, TheRightHandSwapsToTheScissors) {
+  const exercises::FrsDomeKnotConfig* config = knotConfig();
+  ASSERT_TRUE(config);
+  const double stopAt = 0.1;
+  const std::unique_ptr<SimulationLoop> knot = knotLoop(*config, stopAt);
+  SimulationLoop& loop = *knot;
+  const fs::path rec = fs::temp_directory_path() / ("suturesim-swap-" + std::to_string(::getpid()) + ".rec");
+  exercises::RecordingHeader header;
+  header.timeStep = config->timeStep;
+  header.exercise = kKnotFile;
+  ASSERT_EQ(loop.record(rec.string(), header), "");
+
+  using exercises::Instrument;
+  const InstrumentTarget driverRest = loop.appliedTarget(Instrument::RightDriver);
+  InstrumentTarget scissors = loop.appliedTarget(Instrument::Scissors);
+  scissors.position.z() += 0.005;
+  scissors.jaw = 0.3;
+  TargetPair targets = loop.initialTargets();
+  target(targets, Hand::Right) = scissors;
+  loop.setTargets(targets, Instrument::Scissors);
+  std::optional<exercises::ExerciseOutcome> exercise;
+  runTo(loop, stopAt, exercise);
+  ASSERT_EQ(loop.finishRecording(), "");
+  EXPECT_EQ(loop.appliedTarget(Instrument::Scissors).position, scissors.position);
+  EXPECT_EQ(loop.appliedTarget(Instrument::RightDriver).position, driverRest.position);
+
+  const exercises::RecordingRead read = exercises::readRecordingFile(rec.string());
+  fs::remove(rec);
+  ASSERT_TRUE(read.error.empty()) << read.error;
+  ASSERT_EQ(read.recording->steps.size(), 100u);
+  for (const exercises::InstrumentTargets& step : read.recording->steps) {
+    EXPECT_EQ(step[static_cast<int>(Instrument::Scissors)].position, scissors.position);
+    EXPECT_EQ(step[static_cast<int>(Instrument::Scissors)].jaw, 0.3);
+    EXPECT_EQ(step[static_cast<int>(Instrument::RightDriver)].position, driverRest.position);
+    EXPECT_EQ(step[static_cast<int>(Instrument::LeftDriver)].position, targets[0].position);
+  }
 }
 
 }  // namespace
