@@ -1,0 +1,84 @@
+// The shipped first-throw trajectory (tools/knot_trajectory.py) through the physics: the left
+// driver winds the left tail 2.25 turns round the long strand, which the right driver stands up
+// above its eyelet by the needle, and the knot recogniser reads the throw from the thread.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "exercises/frs_dome_knot/exercise.h"
+#include "exercises/trajectory.h"
+#include "tests/exercises/test_support.h"
+
+namespace exercises {
+namespace {
+
+// Measured (120 segments): one left-handed throw is read from 7.5 s on and winds up to 1.86
+// turns at 10 s as the wraps stack; when the driver stops (10.9 s) they settle to a half knot of
+// 1.05 turns. No rupture and no solver trouble. While winding, the strands overlap at most
+// 12.5 um (0.1 r), but the thread sinks 0.30 mm (2.4 r) into a shape; before, at 5.5-6.2 s, the
+// tail next to the grasp sinks 0.92 mm into its own turning jaw (not asserted). Both are an open
+// engine problem (README "Exercises"): the bound of 3 r only keeps it from growing. The other
+// bounds are the measured numbers with room for rounding, not for a different knot. About
+// 4 minutes (Release, one core).
+// The left driver starts winding at 5.2 s and meets the strand at about 7 s.
+constexpr double kWinding = 7.0;  // [s]
+
+TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
+  const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml", {"thread.segments=120"});
+  ASSERT_TRUE(load.config) << test::allErrors(load.errors);
+  std::string error;
+  std::unique_ptr<FrsDomeKnotExercise> ex = FrsDomeKnotExercise::create(*load.config, error);
+  ASSERT_TRUE(ex) << error;
+  const TrajectoryLoad script = loadTrajectory("assets/trajectories/frs-dome-knot-first-throw.yaml");
+  ASSERT_TRUE(script.trajectory) << test::allErrors(script.errors);
+
+  const double h = load.config->timeStep, radius = 0.5 * load.config->material.collisionDiameter;
+  const int steps = static_cast<int>(std::lround((script.trajectory->endTime() + 0.5) / h));
+  InstrumentTargets targets = ex->restingTargets();
+  double maxTurns = 0, maxThreadPenetration = 0, maxShapePenetration = 0;
+  int readings = 0, leftThrows = 0, observations = 0;
+  bool trouble = false;
+  for (int k = 1; k <= steps; ++k) {
+    script.trajectory->sample(k * h, targets);
+    const engine::StepReport r = ex->step(targets);
+    trouble |= r.diverged || r.solverFailed || r.nanCount > 0;
+    if (ex->world().time() >= kWinding - 1e-9) {
+      maxThreadPenetration = std::max(maxThreadPenetration, static_cast<double>(r.maxThreadPenetration));
+      maxShapePenetration = std::max(maxShapePenetration, static_cast<double>(r.maxShapePenetration));
+    }
+    if (ex->observations() == observations) continue;
+    observations = ex->observations();
+    const double t = ex->world().time();
+    if (t < 8.5 - 1e-9 || t > 10.0 + 1e-9) continue;
+    const engine::SurgicalKnotReport& knot = ex->progress().knot();
+    ++readings;
+    if (knot.throws.size() == 1 && knot.throws[0].handedness == engine::Handedness::Left) {
+      ++leftThrows;
+      maxTurns = std::max(maxTurns, static_cast<double>(knot.throws[0].turns));
+    }
+  }
+  ex->finish();
+  EXPECT_FALSE(trouble);
+  EXPECT_EQ(ex->progress().ruptures(), 0);
+  EXPECT_LT(maxThreadPenetration, 0.25 * radius);
+  EXPECT_LT(maxShapePenetration, 3 * radius);
+  // While the wraps stack (8.5 to 10 s) every reading (each 50 ms) is the one throw, winding up
+  // (measured 1.32 to 1.86 turns).
+  EXPECT_EQ(readings, 31);
+  EXPECT_EQ(leftThrows, readings);
+  EXPECT_GT(maxTurns, 1.8);
+  // Settled: a half knot, through the eyelets, not yet tight.
+  const ExerciseOutcome o = ex->outcome();
+  EXPECT_EQ(o.phase, KnotPhase::Throwing);
+  EXPECT_EQ(o.knotClass, engine::SurgicalKnotClass::HalfKnot);
+  ASSERT_EQ(o.throws.size(), 1u);
+  EXPECT_EQ(o.throws[0].handedness, engine::Handedness::Left);
+  EXPECT_FALSE(o.throws[0].isDouble);
+  EXPECT_NEAR(o.throws[0].turns, 1.05, 0.1);
+  EXPECT_TRUE(o.threaded);
+  EXPECT_FALSE(o.tight);
+}
+
+}  // namespace
+}  // namespace exercises

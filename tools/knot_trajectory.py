@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""The FRS dome knot's first throw as a scripted trajectory (exercises/trajectory.h format).
+
+    python3 tools/knot_trajectory.py assets/trajectories/frs-dome-knot-first-throw.yaml
+
+The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
+eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
+strand up above its eyelet, and the left driver winds the tail round it: counter-clockwise seen
+from above, 2.25 turns at 9 mm, spiralling down from z = 112 mm to 100 mm, so that the wraps stack
+downwards (the throw's twist; wraps stacked upwards are a plain twist of the two legs, no knot),
+and turning with its orbit so that the tail always leaves its jaws towards the strand (else the
+tail winds round its own jaws). The knot recogniser reads the throw from the thread as it forms;
+it needs the thread at 120 segments (`--set thread.segments=120`). What it does and does not do
+yet: README, "Exercises".
+"""
+import math
+import sys
+
+OPEN, CLOSED = 0.6, 0.0   # jaw angles [rad]
+DWELL = 0.05              # [s]
+
+
+def quat(xl, yl, zl):
+    """The unit quaternion [w, x, y, z] of the rotation with these columns (right-handed)."""
+    m = [[xl[i], yl[i], zl[i]] for i in range(3)]
+    tr = m[0][0] + m[1][1] + m[2][2]
+    if tr > 0:
+        s = math.sqrt(tr + 1.0) * 2
+        q = [0.25 * s, (m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s]
+    elif m[0][0] > m[1][1] and m[0][0] > m[2][2]:
+        s = math.sqrt(1.0 + m[0][0] - m[1][1] - m[2][2]) * 2
+        q = [(m[2][1] - m[1][2]) / s, 0.25 * s, (m[0][1] + m[1][0]) / s, (m[0][2] + m[2][0]) / s]
+    elif m[1][1] > m[2][2]:
+        s = math.sqrt(1.0 + m[1][1] - m[0][0] - m[2][2]) * 2
+        q = [(m[0][2] - m[2][0]) / s, (m[0][1] + m[1][0]) / s, 0.25 * s, (m[1][2] + m[2][1]) / s]
+    else:
+        s = math.sqrt(1.0 + m[2][2] - m[0][0] - m[1][1]) * 2
+        q = [(m[1][0] - m[0][1]) / s, (m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, 0.25 * s]
+    n = math.sqrt(sum(c * c for c in q))
+    q = [c / n for c in q]
+    return [-c for c in q] if q[0] < 0 else q
+
+
+def jaws_down_holding_wire_along_y():
+    """Jaws pointing down (local x = -z), opening along x: a needle's wire along y lies across them."""
+    return quat((0, 0, -1), (0, 1, 0), (1, 0, 0))
+
+
+def jaws_down_holding_thread_along(th):
+    """Jaws pointing down, a thread held across them along (cos th, sin th, 0)."""
+    c, s = math.cos(th), math.sin(th)
+    return quat((0, 0, -1), (c, s, 0), (s, -c, 0))
+
+
+class Track:
+    """One instrument's keys. A move ends with a short dwell, so the spline rests at its arrival."""
+
+    def __init__(self, name, pos, q, jaw):
+        self.name, self.keys = name, []
+        self.pos, self.q, self.jaw, self.t = list(pos), q, jaw, 0.0
+        self.key()
+
+    def key(self):
+        self.keys.append((self.t, list(self.pos), self.q, self.jaw))
+
+    def move(self, dt, pos=None, q=None, jaw=None, stop=True):
+        self.t += dt
+        if pos is not None:
+            self.pos = list(pos)
+        if q is not None:
+            self.q = q
+        if jaw is not None:
+            self.jaw = jaw
+        self.key()
+        if stop:
+            self.t += DWELL
+            self.key()
+
+    def hold(self, until):
+        """Rests until `until`: two keys, so the spline leaves the second gently."""
+        if until > self.t + DWELL + 1e-9:
+            self.t = until - DWELL
+            self.key()
+        if until > self.t + 1e-9:
+            self.t = until
+            self.key()
+
+    def check_speed(self, limit=0.45):
+        for a, b in zip(self.keys, self.keys[1:]):
+            v = math.dist(a[1], b[1]) / (b[0] - a[0])
+            if v > limit:
+                sys.exit(f"{self.name}: {v:.2f} m/s between {a[0]:.3f} and {b[0]:.3f} s, over {limit} m/s")
+
+
+def first_throw():
+    pull = 0.005                 # the thread pulled through the eyelets [m]
+    end = -0.075 + pull          # the left end after the pull (the thread starts 15 cm along x)
+    strand = (0.0116, 0.0)       # above the right eyelet: the long strand stands up from it
+    rho, turns, z0, z1, period = 0.009, 2.25, 0.112, 0.100, 3.0
+    swage_z = 0.155
+    right = Track("right_driver", (0.082, 0.007, 0.105), jaws_down_holding_wire_along_y(), OPEN)
+    left = Track("left_driver", (end + 0.003, 0.0, 0.105), jaws_down_holding_thread_along(0.0), OPEN)
+    scissors = Track("scissors", (0.0, -0.05, 0.15), jaws_down_holding_thread_along(0.0), OPEN)
+    # 1. the needle at mid-arc (the swage 7 mm from the grip in -x and -y), the thread pulled
+    right.move(0.5, pos=(0.082, 0.007, 0.0893))
+    right.move(0.2, jaw=CLOSED)
+    right.move(0.2)
+    right.move(0.8, pos=(0.082 + pull, 0.007, 0.0913))
+    # 2. the left tail, 3 mm from its end (the tail sags to the eyelet's bottom: 87 mm)
+    left.hold(right.t)
+    left.move(0.4, pos=(end + 0.003, 0.0, 0.0865))
+    left.move(0.2, jaw=CLOSED)
+    left.move(0.2)
+    right.hold(left.t)
+    # 3. the long strand stood up above its eyelet, the tail brought round to the near side of it
+    right.move(1.2, pos=(strand[0] + 0.007, strand[1] + 0.007, swage_z), stop=False)
+    left.move(1.2, pos=(strand[0] - rho, 0.0, z0))
+    right.hold(left.t)
+    # 4. the tail wound round the strand, spiralling down
+    n = int(turns * 12)
+    for k in range(1, n + 1):
+        a = math.pi + 2 * math.pi * k / 12
+        f = k / n
+        left.move(period / 12, pos=(strand[0] + rho * math.cos(a), strand[1] + rho * math.sin(a), z0 + (z1 - z0) * f),
+                  q=jaws_down_holding_thread_along(a - math.pi), stop=(k == n))
+    right.hold(left.t)
+    scissors.hold(left.t)
+    return [left, right, scissors]
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: knot_trajectory.py OUT.yaml")
+    tracks = first_throw()
+    with open(sys.argv[1], "w") as f:
+        f.write("# The FRS dome knot's first throw through the physics, written by tools/knot_trajectory.py\n"
+                "# (its docstring says how). Run with --set thread.segments=120:\n"
+                "#   suturesim run frs-dome-knot --headless --set thread.segments=120 \\\n"
+                "#     --script assets/trajectories/frs-dome-knot-first-throw.yaml\n"
+                "# Format: exercises/trajectory.h (positions [m], times [s], jaw [rad]: 0 closed, 0.6 open).\n"
+                "keyframes:\n")
+        for tr in tracks:
+            tr.check_speed()
+            for t, p, q, j in tr.keys:
+                f.write(f"  - {{time: {t:.3f}, instrument: {tr.name}, position: [{p[0]:.5f}, {p[1]:.5f}, {p[2]:.5f}], "
+                        f"orientation: {{quaternion: [{q[0]:.6f}, {q[1]:.6f}, {q[2]:.6f}, {q[3]:.6f}]}}, jaw: {j:.2f}}}\n")
+
+
+if __name__ == "__main__":
+    main()
