@@ -260,7 +260,15 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
           c.gap = gap;
           c.friction = shape.friction;
         };
+        // A triangle beyond any contact's reach from the ball round the control points (which
+        // holds the curve) cannot give a contact: skipped, with the same result.
+        Vec3 centre = Vec3::Zero();
+        for (const Vec3& p : curve.p) centre += 0.25 * p;
+        Real ball = 0;
+        for (const Vec3& p : curve.p) ball = std::max(ball, (p - centre).norm());
+        const Real reach = clearance + margin(k) + sweep + ball;
         for (int t : triangles) {
+          if (t >= 0 && surface(t, centre).distance > reach) continue;
           consider(0, t, 0);
           if (i + 1 == threads[k].segmentCount()) consider(2, t, 1);
           const Real u = minimiseAlongCurve(curve, [&](const Vec3& x) { return surface(t, x).distance; });
