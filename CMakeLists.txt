@@ -15,11 +15,13 @@ if(SUTURESIM_WERROR)
   list(APPEND SUTURESIM_WARNINGS -Werror)
 endif()
 
-# Built and run on the same machine (a developer's or CI's): let Eigen use its vector units.
-option(SUTURESIM_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
-if(SUTURESIM_NATIVE)
-  # AVX-512 stays off: GCC 12 warns falsely inside its own AVX-512 headers with Eigen.
-  add_compile_options(-march=native -mno-avx512f)
+# One instruction set for every build, not the building machine's (-march=native): floating point
+# then rounds alike on every machine (the same contractions into FMA, the same vector code), so a
+# recording made on one machine replays to the same state hashes on another. x86-64-v3 (AVX2, FMA)
+# is on every x86 machine of the last decade; empty keeps the compiler's default.
+set(SUTURESIM_ISA "x86-64-v3" CACHE STRING "Instruction set the build targets (-march=...)")
+if(SUTURESIM_ISA)
+  add_compile_options(-march=${SUTURESIM_ISA})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -17,8 +17,9 @@ if [[ -n "${DISPLAY:-}" ]]; then
     exit "$status"
   fi
 fi
-traj=assets/trajectories/frs-dome-knot-attempt.yaml
-"$bin" run frs-dome-knot --headless --script "$traj" --video out/frs-dome-knot.mp4 --size 960x540 \
-  --report out/frs-dome-knot.json "$@"
+# The shipped trajectory ties the knot's first throw (README, Exercises); it needs 120 segments.
+traj=assets/trajectories/frs-dome-knot-first-throw.yaml
+"$bin" run frs-dome-knot --headless --set thread.segments=120 --script "$traj" --video out/frs-dome-knot.mp4 \
+  --size 960x540 --report out/frs-dome-knot.json "$@"
 echo "run.sh: no display; the FRS dome knot exercise played headless by $traj:" \
   "video out/frs-dome-knot.mp4, report out/frs-dome-knot.json"

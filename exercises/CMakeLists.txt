@@ -21,4 +21,7 @@ add_library(suturesim_exercises
 )
 target_link_libraries(suturesim_exercises PUBLIC suturesim_engine suturesim_scene PRIVATE yaml-cpp)
 target_compile_options(suturesim_exercises PRIVATE ${SUTURESIM_WARNINGS})
-target_compile_definitions(suturesim_exercises PRIVATE SUTURESIM_VERSION="${PROJECT_VERSION}")
+# The engine version a recording names: the release and what decides its rounding (compiler and
+# instruction set), so a replay on a build that rounds otherwise is warned that hashes may differ.
+target_compile_definitions(suturesim_exercises PRIVATE SUTURESIM_VERSION="${PROJECT_VERSION}"
+  SUTURESIM_COMPILER="${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}" SUTURESIM_ISA="${SUTURESIM_ISA}")

@@ -143,7 +143,10 @@ InstrumentTarget readTarget(ByteReader& r) {
 
 }  // namespace
 
-std::string engineVersion() { return SUTURESIM_VERSION; }
+std::string engineVersion() {
+  const std::string isa = SUTURESIM_ISA;
+  return std::string(SUTURESIM_VERSION) + " (" + SUTURESIM_COMPILER + ", -march=" + (isa.empty() ? "default" : isa) + ")";
+}
 
 std::uint32_t crc32(const unsigned char* data, std::size_t size, std::uint32_t crc) {
   crc = ~crc;

@@ -33,7 +33,8 @@ namespace exercises {
 
 inline constexpr std::uint16_t kRecordingFormatVersion = 1;
 
-// The version of this build's engine, as recorded by default.
+// The version of this build's engine, as recorded by default: the release, the compiler and the
+// instruction set (replays are bit-exact between builds that agree on all three).
 std::string engineVersion();
 
 struct RecordingHeader {

@@ -83,53 +83,47 @@ TEST_F(exercise_cli, RestingRecordingReplays) {
   EXPECT_NE(head.err.find("head.rec: byte"), std::string::npos) << head.err;
 }
 
-// The shipped recording (assets/trajectories/frs-dome-knot-attempt.yaml, its first 3 s) replays
-// with every hash, and its report holds what the physics did (measured when it was recorded): the
-// left driver grasps the left tail once and pulls it against the needle resting on the right end,
-// no throw is tied.
+// The shipped recording (the whole of assets/trajectories/frs-dome-knot-first-throw.yaml, with
+// its --set thread.segments=120) replays with every hash, and its report holds what the physics
+// did, measured when it was recorded: the right driver holds the needle, the left driver grasps
+// the left tail once and winds it round the long strand, and the recogniser reads a left-handed
+// half knot through both eyelets, not yet tight; the thread never breaks. About 50 s.
 TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
-  const std::string rec = "assets/recordings/frs-dome-knot-attempt.rec";
+  const std::string rec = "assets/recordings/frs-dome-knot-first-throw.rec";
   const Result r = run("replay " + rec + " --headless --verify --report " + path("r.json"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("replay: 3000 steps (t = 3.000 s), 3 of 3 state hashes match"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("replay: 11400 steps (t = 11.400 s), 12 of 12 state hashes match"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const std::string json = readFile(dir_ / "r.json");
-  // With the needle resting on the right end, the thread is held there and in the eyelets: the
-  // left driver's pull breaks it (17.84 N, the 3-0 preset's rupture 17.4 N plus the step's
-  // overshoot) near the left end, which stays in its jaws; the suture stays through both eyelets.
   for (const char* fragment :
-       {"\"phase\": \"threaded\"", "\"threaded\": true", "\"class\": \"none\"", "\"complete\": false",
-        "\"grasps\": {\"left_driver\": 1, \"right_driver\": 1, \"scissors\": 0}", "\"kind\": \"thread-broken\"",
-        "\"total\": 0,", "\"breakages\": 2", "\"needle_bends\": 0", "\"diverged_steps\": 0"})
+       {"\"phase\": \"throwing\"", "\"threaded\": true", "\"class\": \"half knot\"", "\"double\": false, \"handedness\": \"left\"",
+        "\"tight\": false", "\"complete\": false", "\"ruptures\": 0", "\"breakages\": 0", "\"breaks\": []",
+        "\"grasps\": {\"left_driver\": 1, \"right_driver\": 0, \"scissors\": 0}", "\"drops\": {\"left_driver\": 0",
+        "\"total\": 0,", "\"needle_bends\": 0", "\"diverged_steps\": 0", "\"solver_failures\": 0"})
     EXPECT_NE(json.find(fragment), std::string::npos) << fragment << "\n" << json.substr(0, 4000);
   const auto number = [&](const std::string& key) {
     const std::size_t at = json.find("\"" + key + "\": ");
     return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
   };
-  // The breaks in order: the first at 0.466 s at the rupture force, the second at 2.932 s at the
-  // session's peak tension, 689.7 N (a spike of one step, not analysed yet). A replay is exact:
-  // equal to all digits printed when recorded.
-  const std::size_t breaks = json.find("\"breaks\": [");
-  ASSERT_NE(breaks, std::string::npos);
-  const std::size_t first = json.find("\"time\": ", breaks), second = json.find("\"time\": ", first + 1);
-  EXPECT_NEAR(std::stod(json.substr(first + 8)), 0.466, 1e-9);
-  EXPECT_NEAR(std::stod(json.substr(second + 8)), 2.932, 1e-9);
-  EXPECT_NEAR(number("max_tension"), 689.738, 1e-3);
+  // A replay is exact: equal to all digits printed when recorded.
+  EXPECT_NEAR(number("turns"), 1.050457, 1e-6);
+  EXPECT_NEAR(number("max_tension"), 1.089720, 1e-6);
   const std::string pathKey = "\"path_length\": {\"left_driver\": ";
   const std::size_t path = json.find(pathKey);
   ASSERT_NE(path, std::string::npos);
-  EXPECT_NEAR(std::stod(json.substr(path + pathKey.size())), 0.28635, 1e-5);
+  EXPECT_NEAR(std::stod(json.substr(path + pathKey.size())), 0.231240, 1e-6);
 }
 
-// One target frame changed while the left driver holds the thread (step 800 of the shipped
-// recording, 1 mm higher): the thread moves differently, the hash after the first second differs,
-// and --verify names that step.
+// One target frame changed while the right driver holds the needle and pulls the thread through
+// the eyelets (step 800 of the shipped recording, 1 mm higher): the thread moves differently, the
+// hash after the first second differs, and --verify names that step.
 TEST_F(exercise_cli, OneChangedFrameChangesTheHash) {
-  exercises::Recording rec = *exercises::readRecordingFile("assets/recordings/frs-dome-knot-attempt.rec").recording;
+  exercises::Recording rec = *exercises::readRecordingFile("assets/recordings/frs-dome-knot-first-throw.rec").recording;
   {
     exercises::RecordingWriter w((dir_ / "changed.rec").string(), rec.header);
     for (std::size_t i = 0; i < rec.steps.size(); ++i) {
       exercises::InstrumentTargets t = rec.steps[i];
-      if (i == 800) t[0].position.z() += 1e-3;
+      if (i == 800) t[1].position.z() += 1e-3;
       const std::size_t chunk = i / 1000;
       w.addStep(t, [&] { return rec.hashes[chunk].hash; });
     }

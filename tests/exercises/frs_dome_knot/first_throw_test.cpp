@@ -13,14 +13,13 @@
 namespace exercises {
 namespace {
 
-// Measured (120 segments): one left-handed throw is read from 7.5 s on and winds up to 1.86
-// turns at 10 s as the wraps stack; when the driver stops (10.9 s) they settle to a half knot of
-// 1.05 turns. No rupture and no solver trouble. While winding, the strands overlap at most
-// 12.5 um (0.1 r), but the thread sinks 0.30 mm (2.4 r) into a shape; before, at 5.5-6.2 s, the
-// tail next to the grasp sinks 0.92 mm into its own turning jaw (not asserted). Both are an open
-// engine problem (README "Exercises"): the bound of 3 r only keeps it from growing. The other
-// bounds are the measured numbers with room for rounding, not for a different knot. About
-// 4 minutes (Release, one core).
+// Measured (120 segments, the x86-64-v3 build): one left-handed throw is read from 7.25 s on and
+// winds up to 1.86 turns at 10 s as the wraps stack; when the driver stops (10.9 s) they settle to
+// a half knot of 1.05 turns. No rupture and no solver trouble. While winding, the strands overlap
+// at most 4 um (0.03 r) and the thread sinks at most 41 um (0.33 r) into a shape; before, at
+// 5.5-6.0 s, the tail next to the grasp sinks 0.93 mm into its own turning jaw (not asserted: an
+// open engine problem, README "Exercises"). The bounds are the measured numbers with room for
+// rounding, not for a different knot. About a minute (Release, one core).
 // The left driver starts winding at 5.2 s and meets the strand at about 7 s.
 constexpr double kWinding = 7.0;  // [s]
 
@@ -62,7 +61,7 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   EXPECT_FALSE(trouble);
   EXPECT_EQ(ex->progress().ruptures(), 0);
   EXPECT_LT(maxThreadPenetration, 0.25 * radius);
-  EXPECT_LT(maxShapePenetration, 3 * radius);
+  EXPECT_LT(maxShapePenetration, 0.5 * radius);
   // While the wraps stack (8.5 to 10 s) every reading (each 50 ms) is the one throw, winding up
   // (measured 1.32 to 1.86 turns).
   EXPECT_EQ(readings, 31);
