@@ -46,8 +46,15 @@ void WorldMetrics::addStep(const engine::World& world, const std::array<int, kIn
       }
     }
   }
-  for (const engine::NeedleEvent& e : world.needleEvents())
+  // Taking and letting go of the needle count as the driver's grasps and releases, as the thread's.
+  for (const engine::NeedleEvent& e : world.needleEvents()) {
     if (e.kind == engine::NeedleEventKind::Bent) ++sample.needleBends;
+    for (int i = 0; i < kInstrumentCount; ++i) {
+      if (instruments[i] != e.instrument) continue;
+      if (e.kind == engine::NeedleEventKind::Grasp) ++sample.grasps[i];
+      if (e.kind == engine::NeedleEventKind::Release) ++sample.releases[i];
+    }
+  }
   sample.colliding = obstacles.colliding;
   sample.obstacleForce = obstacles.force;
   sample.obstacleLoadMax = obstacles.loadMax;

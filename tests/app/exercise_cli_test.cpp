@@ -98,7 +98,7 @@ TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
   for (const char* fragment :
        {"\"phase\": \"throwing\"", "\"threaded\": true", "\"class\": \"half knot\"", "\"double\": false, \"handedness\": \"left\"",
         "\"tight\": false", "\"complete\": false", "\"ruptures\": 0", "\"breakages\": 0", "\"breaks\": []",
-        "\"grasps\": {\"left_driver\": 1, \"right_driver\": 0, \"scissors\": 0}", "\"drops\": {\"left_driver\": 0",
+        "\"grasps\": {\"left_driver\": 1, \"right_driver\": 1, \"scissors\": 0}", "\"drops\": {\"left_driver\": 0",
         "\"total\": 0,", "\"needle_bends\": 0", "\"diverged_steps\": 0", "\"solver_failures\": 0"})
     EXPECT_NE(json.find(fragment), std::string::npos) << fragment << "\n" << json.substr(0, 4000);
   const auto number = [&](const std::string& key) {

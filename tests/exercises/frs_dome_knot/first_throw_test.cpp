@@ -60,6 +60,11 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   ex->finish();
   EXPECT_FALSE(trouble);
   EXPECT_EQ(ex->progress().ruptures(), 0);
+  // One grasp each: the left driver's of the tail, the right driver's of the needle.
+  const Metrics m = ex->metrics();
+  EXPECT_EQ(m.grasps[static_cast<int>(Instrument::LeftDriver)], 1);
+  EXPECT_EQ(m.grasps[static_cast<int>(Instrument::RightDriver)], 1);
+  EXPECT_EQ(m.drops[static_cast<int>(Instrument::LeftDriver)] + m.drops[static_cast<int>(Instrument::RightDriver)], 0);
   EXPECT_LT(maxThreadPenetration, 0.25 * radius);
   EXPECT_LT(maxShapePenetration, 0.5 * radius);
   // While the wraps stack (8.5 to 10 s) every reading (each 50 ms) is the one throw, winding up
