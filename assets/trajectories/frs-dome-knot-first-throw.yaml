@@ -15,34 +15,34 @@ keyframes:
   - {time: 2.850, instrument: left_driver, position: [-0.06700, 0.00000, 0.08650], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.00}
   - {time: 4.050, instrument: left_driver, position: [0.00260, 0.00000, 0.11200], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.00}
   - {time: 4.100, instrument: left_driver, position: [0.00260, 0.00000, 0.11200], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.00}
-  - {time: 4.350, instrument: left_driver, position: [0.00381, -0.00450, 0.11156], orientation: {quaternion: [0.612372, 0.353553, 0.612372, -0.353553]}, jaw: 0.00}
-  - {time: 4.600, instrument: left_driver, position: [0.00710, -0.00779, 0.11111], orientation: {quaternion: [0.683013, 0.183013, 0.683013, -0.183013]}, jaw: 0.00}
-  - {time: 4.850, instrument: left_driver, position: [0.01160, -0.00900, 0.11067], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
-  - {time: 5.100, instrument: left_driver, position: [0.01610, -0.00779, 0.11022], orientation: {quaternion: [0.683013, -0.183013, 0.683013, 0.183013]}, jaw: 0.00}
-  - {time: 5.350, instrument: left_driver, position: [0.01939, -0.00450, 0.10978], orientation: {quaternion: [0.612372, -0.353553, 0.612372, 0.353553]}, jaw: 0.00}
-  - {time: 5.600, instrument: left_driver, position: [0.02060, -0.00000, 0.10933], orientation: {quaternion: [0.500000, -0.500000, 0.500000, 0.500000]}, jaw: 0.00}
-  - {time: 5.850, instrument: left_driver, position: [0.01939, 0.00450, 0.10889], orientation: {quaternion: [0.353553, -0.612372, 0.353553, 0.612372]}, jaw: 0.00}
-  - {time: 6.100, instrument: left_driver, position: [0.01610, 0.00779, 0.10844], orientation: {quaternion: [0.183013, -0.683013, 0.183013, 0.683013]}, jaw: 0.00}
-  - {time: 6.350, instrument: left_driver, position: [0.01160, 0.00900, 0.10800], orientation: {quaternion: [0.000000, -0.707107, 0.000000, 0.707107]}, jaw: 0.00}
-  - {time: 6.600, instrument: left_driver, position: [0.00710, 0.00779, 0.10756], orientation: {quaternion: [0.183013, 0.683013, 0.183013, -0.683013]}, jaw: 0.00}
-  - {time: 6.850, instrument: left_driver, position: [0.00381, 0.00450, 0.10711], orientation: {quaternion: [0.353553, 0.612372, 0.353553, -0.612372]}, jaw: 0.00}
-  - {time: 7.100, instrument: left_driver, position: [0.00260, 0.00000, 0.10667], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.00}
-  - {time: 7.350, instrument: left_driver, position: [0.00381, -0.00450, 0.10622], orientation: {quaternion: [0.612372, 0.353553, 0.612372, -0.353553]}, jaw: 0.00}
-  - {time: 7.600, instrument: left_driver, position: [0.00710, -0.00779, 0.10578], orientation: {quaternion: [0.683013, 0.183013, 0.683013, -0.183013]}, jaw: 0.00}
-  - {time: 7.850, instrument: left_driver, position: [0.01160, -0.00900, 0.10533], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
-  - {time: 8.100, instrument: left_driver, position: [0.01610, -0.00779, 0.10489], orientation: {quaternion: [0.683013, -0.183013, 0.683013, 0.183013]}, jaw: 0.00}
-  - {time: 8.350, instrument: left_driver, position: [0.01939, -0.00450, 0.10444], orientation: {quaternion: [0.612372, -0.353553, 0.612372, 0.353553]}, jaw: 0.00}
-  - {time: 8.600, instrument: left_driver, position: [0.02060, -0.00000, 0.10400], orientation: {quaternion: [0.500000, -0.500000, 0.500000, 0.500000]}, jaw: 0.00}
-  - {time: 8.850, instrument: left_driver, position: [0.01939, 0.00450, 0.10356], orientation: {quaternion: [0.353553, -0.612372, 0.353553, 0.612372]}, jaw: 0.00}
-  - {time: 9.100, instrument: left_driver, position: [0.01610, 0.00779, 0.10311], orientation: {quaternion: [0.183013, -0.683013, 0.183013, 0.683013]}, jaw: 0.00}
-  - {time: 9.350, instrument: left_driver, position: [0.01160, 0.00900, 0.10267], orientation: {quaternion: [0.000000, -0.707107, 0.000000, 0.707107]}, jaw: 0.00}
-  - {time: 9.600, instrument: left_driver, position: [0.00710, 0.00779, 0.10222], orientation: {quaternion: [0.183013, 0.683013, 0.183013, -0.683013]}, jaw: 0.00}
-  - {time: 9.850, instrument: left_driver, position: [0.00381, 0.00450, 0.10178], orientation: {quaternion: [0.353553, 0.612372, 0.353553, -0.612372]}, jaw: 0.00}
-  - {time: 10.100, instrument: left_driver, position: [0.00260, 0.00000, 0.10133], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.00}
-  - {time: 10.350, instrument: left_driver, position: [0.00381, -0.00450, 0.10089], orientation: {quaternion: [0.612372, 0.353553, 0.612372, -0.353553]}, jaw: 0.00}
-  - {time: 10.600, instrument: left_driver, position: [0.00710, -0.00779, 0.10044], orientation: {quaternion: [0.683013, 0.183013, 0.683013, -0.183013]}, jaw: 0.00}
-  - {time: 10.850, instrument: left_driver, position: [0.01160, -0.00900, 0.10000], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
-  - {time: 10.900, instrument: left_driver, position: [0.01160, -0.00900, 0.10000], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
+  - {time: 4.433, instrument: left_driver, position: [0.00381, -0.00450, 0.11156], orientation: {quaternion: [0.612372, 0.353553, 0.612372, -0.353553]}, jaw: 0.00}
+  - {time: 4.767, instrument: left_driver, position: [0.00710, -0.00779, 0.11111], orientation: {quaternion: [0.683013, 0.183013, 0.683013, -0.183013]}, jaw: 0.00}
+  - {time: 5.100, instrument: left_driver, position: [0.01160, -0.00900, 0.11067], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
+  - {time: 5.433, instrument: left_driver, position: [0.01610, -0.00779, 0.11022], orientation: {quaternion: [0.683013, -0.183013, 0.683013, 0.183013]}, jaw: 0.00}
+  - {time: 5.767, instrument: left_driver, position: [0.01939, -0.00450, 0.10978], orientation: {quaternion: [0.612372, -0.353553, 0.612372, 0.353553]}, jaw: 0.00}
+  - {time: 6.100, instrument: left_driver, position: [0.02060, -0.00000, 0.10933], orientation: {quaternion: [0.500000, -0.500000, 0.500000, 0.500000]}, jaw: 0.00}
+  - {time: 6.433, instrument: left_driver, position: [0.01939, 0.00450, 0.10889], orientation: {quaternion: [0.353553, -0.612372, 0.353553, 0.612372]}, jaw: 0.00}
+  - {time: 6.767, instrument: left_driver, position: [0.01610, 0.00779, 0.10844], orientation: {quaternion: [0.183013, -0.683013, 0.183013, 0.683013]}, jaw: 0.00}
+  - {time: 7.100, instrument: left_driver, position: [0.01160, 0.00900, 0.10800], orientation: {quaternion: [0.000000, -0.707107, 0.000000, 0.707107]}, jaw: 0.00}
+  - {time: 7.433, instrument: left_driver, position: [0.00710, 0.00779, 0.10756], orientation: {quaternion: [0.183013, 0.683013, 0.183013, -0.683013]}, jaw: 0.00}
+  - {time: 7.767, instrument: left_driver, position: [0.00381, 0.00450, 0.10711], orientation: {quaternion: [0.353553, 0.612372, 0.353553, -0.612372]}, jaw: 0.00}
+  - {time: 8.100, instrument: left_driver, position: [0.00260, 0.00000, 0.10667], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.00}
+  - {time: 8.433, instrument: left_driver, position: [0.00381, -0.00450, 0.10622], orientation: {quaternion: [0.612372, 0.353553, 0.612372, -0.353553]}, jaw: 0.00}
+  - {time: 8.767, instrument: left_driver, position: [0.00710, -0.00779, 0.10578], orientation: {quaternion: [0.683013, 0.183013, 0.683013, -0.183013]}, jaw: 0.00}
+  - {time: 9.100, instrument: left_driver, position: [0.01160, -0.00900, 0.10533], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
+  - {time: 9.433, instrument: left_driver, position: [0.01610, -0.00779, 0.10489], orientation: {quaternion: [0.683013, -0.183013, 0.683013, 0.183013]}, jaw: 0.00}
+  - {time: 9.767, instrument: left_driver, position: [0.01939, -0.00450, 0.10444], orientation: {quaternion: [0.612372, -0.353553, 0.612372, 0.353553]}, jaw: 0.00}
+  - {time: 10.100, instrument: left_driver, position: [0.02060, -0.00000, 0.10400], orientation: {quaternion: [0.500000, -0.500000, 0.500000, 0.500000]}, jaw: 0.00}
+  - {time: 10.433, instrument: left_driver, position: [0.01939, 0.00450, 0.10356], orientation: {quaternion: [0.353553, -0.612372, 0.353553, 0.612372]}, jaw: 0.00}
+  - {time: 10.767, instrument: left_driver, position: [0.01610, 0.00779, 0.10311], orientation: {quaternion: [0.183013, -0.683013, 0.183013, 0.683013]}, jaw: 0.00}
+  - {time: 11.100, instrument: left_driver, position: [0.01160, 0.00900, 0.10267], orientation: {quaternion: [0.000000, -0.707107, 0.000000, 0.707107]}, jaw: 0.00}
+  - {time: 11.433, instrument: left_driver, position: [0.00710, 0.00779, 0.10222], orientation: {quaternion: [0.183013, 0.683013, 0.183013, -0.683013]}, jaw: 0.00}
+  - {time: 11.767, instrument: left_driver, position: [0.00381, 0.00450, 0.10178], orientation: {quaternion: [0.353553, 0.612372, 0.353553, -0.612372]}, jaw: 0.00}
+  - {time: 12.100, instrument: left_driver, position: [0.00260, 0.00000, 0.10133], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.00}
+  - {time: 12.433, instrument: left_driver, position: [0.00381, -0.00450, 0.10089], orientation: {quaternion: [0.612372, 0.353553, 0.612372, -0.353553]}, jaw: 0.00}
+  - {time: 12.767, instrument: left_driver, position: [0.00710, -0.00779, 0.10044], orientation: {quaternion: [0.683013, 0.183013, 0.683013, -0.183013]}, jaw: 0.00}
+  - {time: 13.100, instrument: left_driver, position: [0.01160, -0.00900, 0.10000], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
+  - {time: 13.150, instrument: left_driver, position: [0.01160, -0.00900, 0.10000], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
   - {time: 0.000, instrument: right_driver, position: [0.08200, 0.00700, 0.10500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
   - {time: 0.500, instrument: right_driver, position: [0.08200, 0.00700, 0.08930], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
   - {time: 0.550, instrument: right_driver, position: [0.08200, 0.00700, 0.08930], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
@@ -56,8 +56,8 @@ keyframes:
   - {time: 2.850, instrument: right_driver, position: [0.08700, 0.00700, 0.09130], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 4.050, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 4.100, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
-  - {time: 10.850, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
-  - {time: 10.900, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 13.100, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 13.150, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 0.000, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
-  - {time: 10.850, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
-  - {time: 10.900, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
+  - {time: 13.100, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
+  - {time: 13.150, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "engine/collision/closest_point.h"
 #include "engine/math/bezier.h"
@@ -42,6 +43,22 @@ int curvePointEntries(const Thread& t, const CurveLocation& at, const Vec3& d, R
   out[0] = {at.thread, s, sign * J0};
   out[1] = {at.thread, s + 1, sign * J1};
   return 2;
+}
+
+// The curve location `distance` along the thread from `at` (negative: towards the first node),
+// by the segments' rest lengths (their arc lengths); none beyond an end.
+std::optional<CurveLocation> alongThread(const Thread& t, CurveLocation at, Real distance) {
+  Real s = at.u * t.restLength(at.segment) + distance;
+  while (s < 0) {
+    if (at.segment == 0) return std::nullopt;
+    s += t.restLength(--at.segment);
+  }
+  while (s > t.restLength(at.segment)) {
+    if (at.segment + 1 == t.segmentCount()) return std::nullopt;
+    s -= t.restLength(at.segment++);
+  }
+  at.u = s / t.restLength(at.segment);
+  return at;
 }
 
 }  // namespace
@@ -253,6 +270,34 @@ void World::buildRows(Real h) {
     }
   }
 
+  // Jaw faces: closed jaws clamp the thread across their width, so it leaves them in the jaw plane
+  // (normal to their opening direction z): per side, the point a jaw radius along the thread from
+  // the grasp is kept level with it across that plane. A point grasp alone lets the thread pivot
+  // there, and jaws turning about their axis sweep through it (0.93 mm deep in the first throw).
+  planeRows_ = 0;
+  for (const auto& [id, s] : instruments_) {
+    const Grasp& g = s.grasp;
+    if (!g.active() || !prepared_[g.thread]) continue;
+    const Thread& t = threads_[g.thread];
+    const Vec3 normal = nextPose_.at(id).orientation * Vec3::UnitZ();
+    const CurveLocation at{g.thread, g.segment, g.u};
+    const Vec3 p = contactCurve(t, g.segment, cs.polyline).position(g.u);
+    for (Real side : {-1.0, 1.0}) {
+      const std::optional<CurveLocation> q = alongThread(t, at, side * s.def.geometry.jawRadius);
+      if (!q) continue;
+      Row row;
+      row.count = curvePointEntries(t, *q, normal, 1, cs.polyline, row.entries);
+      row.count += curvePointEntries(t, at, normal, -1, cs.polyline, row.entries + row.count);
+      rows_.push_back(row);
+      kind.push_back(RowKind::Bilateral);
+      target.push_back(-normal.dot(contactCurve(t, q->segment, cs.polyline).position(q->u) - p) / h);
+      reg.push_back(0);
+      friction.push_back(0);
+      warm.push_back(0);
+      ++planeRows_;
+    }
+  }
+
   // Grasps: three bilateral rows tying the thread point p(u) (the contacts' Bernstein-weight
   // entries) to the jaw point where it ends the step; the target closes the whole error. Swage
   // attachments: the same three rows, to the swage where the needle ends the step.
@@ -330,9 +375,9 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
   assembleDelassus(rows_, problem_.W, responses_);
   const std::vector<std::vector<int>>& rowsOf = responses_.rowsOf;
 
-  // Two instruments holding the same point (or one the swaged end) give dependent rows: a
-  // compliance far below any physical one keeps the free block regular.
-  const int graspStart = R - 3 * static_cast<int>(graspRows_.size() + needleRows_.size());
+  // Two instruments holding the same point (or one the swaged end) give dependent rows, with
+  // their jaw-plane rows: a compliance far below any physical one keeps the free block regular.
+  const int graspStart = R - 3 * static_cast<int>(graspRows_.size() + needleRows_.size()) - planeRows_;
   for (int i = graspStart; i < R; ++i) problem_.reg(i) = 1e-12 * problem_.W(i, i);
 
   const SolverSettings& s = def.solver;
@@ -371,6 +416,7 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
     r += 3;
   }
   warmStart_ = std::move(warm);
+  r += planeRows_;
   for (int id : graspRows_) {
     instruments_.at(id).graspImpulse += lambda_.segment<3>(r);
     r += 3;

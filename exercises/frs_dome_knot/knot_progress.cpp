@@ -84,11 +84,19 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
   if (o.knot.knotClass != class_) emit(out, t, KnotEventKind::KnotClass, engine::surgicalKnotClassName(o.knot.knotClass));
   class_ = o.knot.knotClass;
 
-  if (o.knot.loops.size() > loopCount_) {
-    loopsFormed_ += static_cast<int>(o.knot.loops.size() - loopCount_);
-    emit(out, t, KnotEventKind::LoopFormed, std::to_string(o.knot.loops.size()) + " loops");
+  // New loops count once they have been read for loopHoldTime on end; fewer lower the count.
+  const std::size_t loops = o.knot.loops.size();
+  if (loops > loopCount_ && loopsSeen_ <= loopCount_) loopsSeenSince_ = t;
+  loopsSeen_ = loops;
+  if (loops <= loopCount_) {
+    loopCount_ = loops;
+  } else if (t - loopsSeenSince_ >= rules_.loopHoldTime - 1e-9) {
+    loopsFormed_ += static_cast<int>(loops - loopCount_);
+    loopCount_ = loops;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%zu loops (read since %.2f s)", loops, loopsSeenSince_);
+    emit(out, t, KnotEventKind::LoopFormed, buf);
   }
-  loopCount_ = o.knot.loops.size();
 
   // Tight: knotted and drawn together; seated or in the air is judged when it tightens.
   const bool tight = !throws.empty() && o.knot.tightness > 0 && o.knot.tightness <= rules_.maxTightness;

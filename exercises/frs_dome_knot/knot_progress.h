@@ -39,6 +39,9 @@ struct KnotRules {
   // measure 11.1, the same drawn loose (0.25 mm wrap radius, 2 mm between throws) 28.1
   // (tests/exercises/frs_dome_knot/knot_progress_test.cpp); 16 is between them.
   double maxTightness = 16;
+  // A loop counts once it has been read this long on end [s]: while a throw forms, its wraps read
+  // as a loop whenever a reading misses the throw (up to 0.5 s on end in the shipped first throw).
+  double loopHoldTime = 1.0;
   int requiredCuts = 2;     ///< both tails
   double timeLimit = 600;   ///< [s]
 };
@@ -49,7 +52,7 @@ enum class KnotEventKind {
   ThrowTied,       ///< the number of throws grew (detail: the new throw)
   ThrowUndone,     ///< it fell
   KnotClass,       ///< the knot's class changed
-  LoopFormed,      ///< an accidental loop appeared
+  LoopFormed,      ///< an accidental loop appeared and stayed (KnotRules::loopHoldTime)
   Tightened,       ///< the knot became tight
   AirKnot,         ///< tightened away from the ring
   Seated,          ///< tightened at the ring
@@ -103,7 +106,9 @@ class KnotProgress {
   bool threaded_ = false, tight_ = false, airKnot_ = false, tied_ = false;
   std::size_t throwCount_ = 0;
   engine::SurgicalKnotClass class_ = engine::SurgicalKnotClass::None;
-  std::size_t loopCount_ = 0;
+  std::size_t loopCount_ = 0;      ///< loops counted and still read
+  std::size_t loopsSeen_ = 0;      ///< loops read at the last observation
+  double loopsSeenSince_ = 0;      ///< [s] since when more than loopCount_ have been read
   int loopsFormed_ = 0;
   int cuts_ = 0, tailCuts_ = 0, cutsBeforeTied_ = 0, ruptures_ = 0;
   double completionTime_ = 0;

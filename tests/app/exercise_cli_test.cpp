@@ -87,17 +87,17 @@ TEST_F(exercise_cli, RestingRecordingReplays) {
 // its --set thread.segments=120) replays with every hash, and its report holds what the physics
 // did, measured when it was recorded: the right driver holds the needle, the left driver grasps
 // the left tail once and winds it round the long strand, and the recogniser reads a left-handed
-// half knot through both eyelets, not yet tight; the thread never breaks. About 50 s.
+// half knot through both eyelets, not yet tight; the thread never breaks. About a minute.
 TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
   const std::string rec = "assets/recordings/frs-dome-knot-first-throw.rec";
   const Result r = run("replay " + rec + " --headless --verify --report " + path("r.json"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("replay: 11400 steps (t = 11.400 s), 12 of 12 state hashes match"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("replay: 13650 steps (t = 13.650 s), 14 of 14 state hashes match"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const std::string json = readFile(dir_ / "r.json");
   for (const char* fragment :
        {"\"phase\": \"throwing\"", "\"threaded\": true", "\"class\": \"half knot\"", "\"double\": false, \"handedness\": \"left\"",
-        "\"tight\": false", "\"complete\": false", "\"ruptures\": 0", "\"breakages\": 0", "\"breaks\": []",
+        "\"tight\": false", "\"loops\": 0\n", "\"complete\": false", "\"ruptures\": 0", "\"breakages\": 0", "\"breaks\": []",
         "\"grasps\": {\"left_driver\": 1, \"right_driver\": 1, \"scissors\": 0}", "\"drops\": {\"left_driver\": 0",
         "\"total\": 0,", "\"needle_bends\": 0", "\"diverged_steps\": 0", "\"solver_failures\": 0"})
     EXPECT_NE(json.find(fragment), std::string::npos) << fragment << "\n" << json.substr(0, 4000);
@@ -106,8 +106,8 @@ TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
     return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
   };
   // A replay is exact: equal to all digits printed when recorded.
-  EXPECT_NEAR(number("turns"), 1.050457, 1e-6);
-  EXPECT_NEAR(number("max_tension"), 1.089720, 1e-6);
+  EXPECT_NEAR(number("turns"), 1.076530, 1e-6);
+  EXPECT_NEAR(number("max_tension"), 0.436337, 1e-6);
   const std::string pathKey = "\"path_length\": {\"left_driver\": ";
   const std::size_t path = json.find(pathKey);
   ASSERT_NE(path, std::string::npos);

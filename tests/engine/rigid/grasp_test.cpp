@@ -7,22 +7,33 @@
 namespace engine {
 namespace {
 
-// A 4 cm real vicryl 3-0 thread in zero gravity, grasped at its middle by jaws across it, then
-// moved 2 cm sideways at the driver's 0.5 m/s limit: the grasped point follows the jaw.
-TEST(Grasp, GraspedPointFollowsTheJaw) {
-  WorldDef w;
-  w.gravity.setZero();
-  World world(w);
-  ThreadDef d;
-  d.material = test::vicryl30();
-  d.length = 0.04;
-  d.segments = 40;
-  d.start = Vec3(-0.02, 0, 0);
+// A 4 cm, 40-segment real vicryl 3-0 thread along x in zero gravity, with a needle driver
+// whose jaws lie across its middle (0.1 mm off their axis), told to close. Returns the driver.
+int threadUnderClosingJaws(World& world, const ThreadDef& d) {
   world.createThread(d);
   const int driver = world.addInstrument(test::driverAt(Vec3(1e-4, 0, 0), Vec3::UnitY(), Vec3::UnitZ(), 0.16));
   InstrumentPose target = world.instrument(driver).pose;
   target.jaw = 0;
   world.setInstrumentTarget(driver, target);
+  return driver;
+}
+
+ThreadDef fourCentimetreThread() {
+  ThreadDef d;
+  d.material = test::vicryl30();
+  d.length = 0.04;
+  d.segments = 40;
+  d.start = Vec3(-0.02, 0, 0);
+  return d;
+}
+
+// The thread grasped at its middle by jaws across it, then moved 2 cm sideways at the driver's
+// 0.5 m/s limit: the grasped point follows the jaw.
+TEST(Grasp, GraspedPointFollowsTheJaw) {
+  World world(test::weightlessWorld());
+  const ThreadDef d = fourCentimetreThread();
+  const int driver = threadUnderClosingJaws(world, d);
+  InstrumentPose target = world.instrument(driver).target;
 
   int grasps = 0;
   for (int s = 0; s < 10; ++s) {
@@ -56,6 +67,48 @@ TEST(Grasp, GraspedPointFollowsTheJaw) {
   EXPECT_NEAR(s.pose.tip.z(), 0.02, 1e-12);
   // The contacts' allowance: a tenth of the thread radius, 12.5 um (World::checkEndGaps).
   EXPECT_LT(worst, 0.1 * 0.5 * d.material.collisionDiameter);
+}
+
+// The jaws of the first test turn a quarter turn about their own axis while they hold the
+// thread's middle. Clamped across their width, the thread turns with them and leaves them in their
+// plane; held at a point only (without the jaw-plane rows) it stayed put, 0.88 mm off the plane a
+// jaw radius out: through the jaws, where no contact sees it (their contacts inside the jaws are
+// dropped as held).
+TEST(Grasp, TheThreadLeavesTurningJawsInTheirPlane) {
+  World world(test::weightlessWorld());
+  const ThreadDef d = fourCentimetreThread();
+  const int driver = threadUnderClosingJaws(world, d);
+  InstrumentPose target = world.instrument(driver).target;
+  for (int s = 0; s < 10; ++s) world.step();
+  const Grasp g = world.instrument(driver).grasp;
+  ASSERT_TRUE(g.active());
+
+  target.orientation = Quat(Eigen::AngleAxis<Real>(0.5 * kPi, Vec3::UnitY())) * target.orientation;
+  world.setInstrumentTarget(driver, target);
+  const Real jawRadius = world.instrument(driver).def.geometry.jawRadius;
+  Real deepest = 0, offPlane = 0;
+  while (world.time() < 0.3) {
+    const StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0);
+    ASSERT_FALSE(r.solverFailed);
+    deepest = std::max(deepest, r.maxShapePenetration);
+    const InstrumentState& s = world.instrument(driver);
+    const Thread& t = world.threads()[0];
+    const Vec3 normal = s.pose.orientation * Vec3::UnitZ();
+    const Vec3 held = test::threadPoint(t, g.segment, g.u);
+    // A jaw radius along the thread both ways: segments 19 and 20 of 1 mm each, at u = g.u.
+    for (int side : {-1, 1})
+      offPlane = std::max(offPlane, std::abs(normal.dot(test::threadPoint(t, g.segment + side, g.u) - held)));
+  }
+  const Quat turned = world.instrument(driver).pose.orientation;
+  std::printf("turning jaws: deepest overlap with a shape %.2e m, thread %.2e m off the jaw plane 1 mm out\n",
+              deepest, offPlane);
+  EXPECT_LT(turned.angularDistance(target.orientation), 1e-9);  // the quarter turn is done
+  // The contacts' allowance: a tenth of the thread radius, 12.5 um (World::checkEndGaps).
+  EXPECT_LT(deepest, 0.1 * 0.5 * d.material.collisionDiameter);
+  // Linearised rows, closed each step: the exits stay within round-off of a tilt of the plane
+  // in one step at the 10 rad/s limit (1 mm x 10 rad/s x 1 ms = 10 um) of it.
+  EXPECT_LT(offPlane, 0.1 * jawRadius);
 }
 
 // A thread clamped at one end, grasped at the other and pulled straight away at 0.5 m/s: it

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "exercises/frs_dome_knot/exercise.h"
 #include "exercises/trajectory.h"
@@ -13,15 +14,15 @@
 namespace exercises {
 namespace {
 
-// Measured (120 segments, the x86-64-v3 build): one left-handed throw is read from 7.25 s on and
-// winds up to 1.86 turns at 10 s as the wraps stack; when the driver stops (10.9 s) they settle to
-// a half knot of 1.05 turns. No rupture and no solver trouble. While winding, the strands overlap
-// at most 4 um (0.03 r) and the thread sinks at most 41 um (0.33 r) into a shape; before, at
-// 5.5-6.0 s, the tail next to the grasp sinks 0.93 mm into its own turning jaw (not asserted: an
-// open engine problem, README "Exercises"). The bounds are the measured numbers with room for
-// rounding, not for a different knot. About a minute (Release, one core).
-// The left driver starts winding at 5.2 s and meets the strand at about 7 s.
-constexpr double kWinding = 7.0;  // [s]
+// Measured (120 segments, the x86-64-v3 build): one left-handed throw is read from 8.65 s on,
+// undone for a reading or two as the wraps slide, and held from 9.35 to 11.7 s, winding up to
+// 1.84 turns; when the driver stops (13.15 s) the wraps settle to a half knot of 1.08 turns.
+// No rupture and no solver trouble. The strands overlap at most 3.8 um (0.03 r, within the
+// contacts' allowance of 0.1 r); the thread sinks at most 129 um (1.03 r) into a shape, at 6 s,
+// before the tail meets the strand (an open engine problem, README "Exercises"). The bounds are
+// the measured numbers with room for rounding, not for a different knot. About a minute
+// (Release, one core).
+constexpr double kHeldFrom = 9.35, kHeldTo = 11.7;  // [s]
 
 TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml", {"thread.segments=120"});
@@ -42,14 +43,12 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
     script.trajectory->sample(k * h, targets);
     const engine::StepReport r = ex->step(targets);
     trouble |= r.diverged || r.solverFailed || r.nanCount > 0;
-    if (ex->world().time() >= kWinding - 1e-9) {
-      maxThreadPenetration = std::max(maxThreadPenetration, static_cast<double>(r.maxThreadPenetration));
-      maxShapePenetration = std::max(maxShapePenetration, static_cast<double>(r.maxShapePenetration));
-    }
+    maxThreadPenetration = std::max(maxThreadPenetration, static_cast<double>(r.maxThreadPenetration));
+    maxShapePenetration = std::max(maxShapePenetration, static_cast<double>(r.maxShapePenetration));
     if (ex->observations() == observations) continue;
     observations = ex->observations();
     const double t = ex->world().time();
-    if (t < 8.5 - 1e-9 || t > 10.0 + 1e-9) continue;
+    if (t < kHeldFrom - 1e-9 || t > kHeldTo + 1e-9) continue;
     const engine::SurgicalKnotReport& knot = ex->progress().knot();
     ++readings;
     if (knot.throws.size() == 1 && knot.throws[0].handedness == engine::Handedness::Left) {
@@ -65,11 +64,12 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   EXPECT_EQ(m.grasps[static_cast<int>(Instrument::LeftDriver)], 1);
   EXPECT_EQ(m.grasps[static_cast<int>(Instrument::RightDriver)], 1);
   EXPECT_EQ(m.drops[static_cast<int>(Instrument::LeftDriver)] + m.drops[static_cast<int>(Instrument::RightDriver)], 0);
-  EXPECT_LT(maxThreadPenetration, 0.25 * radius);
-  EXPECT_LT(maxShapePenetration, 0.5 * radius);
-  // While the wraps stack (8.5 to 10 s) every reading (each 50 ms) is the one throw, winding up
-  // (measured 1.32 to 1.86 turns).
-  EXPECT_EQ(readings, 31);
+  std::printf("first throw: overlaps %.1f um between strands, %.1f um into a shape; %d readings, %d the throw, up to %.3f turns\n",
+              maxThreadPenetration * 1e6, maxShapePenetration * 1e6, readings, leftThrows, maxTurns);
+  EXPECT_LT(maxThreadPenetration, 0.1 * radius);
+  EXPECT_LT(maxShapePenetration, 1.25 * radius);
+  // While the wraps stack every reading (each 50 ms) is the one throw, winding up.
+  EXPECT_EQ(readings, 48);
   EXPECT_EQ(leftThrows, readings);
   EXPECT_GT(maxTurns, 1.8);
   // Settled: a half knot, through the eyelets, not yet tight.
@@ -79,9 +79,11 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   ASSERT_EQ(o.throws.size(), 1u);
   EXPECT_EQ(o.throws[0].handedness, engine::Handedness::Left);
   EXPECT_FALSE(o.throws[0].isDouble);
-  EXPECT_NEAR(o.throws[0].turns, 1.05, 0.1);
+  EXPECT_NEAR(o.throws[0].turns, 1.08, 0.1);
   EXPECT_TRUE(o.threaded);
   EXPECT_FALSE(o.tight);
+  // The wraps read as a loop whenever a reading misses the throw (4 times), never for a second.
+  EXPECT_EQ(o.loops, 0);
 }
 
 }  // namespace

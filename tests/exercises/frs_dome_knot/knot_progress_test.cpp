@@ -164,16 +164,38 @@ TEST(KnotProgress, KnotTightenedAwayFromTheRingIsAnAirKnot) {
   EXPECT_EQ(p.phase(), KnotPhase::Tied);
 }
 
+// A curl that stays is a loop once it has been read for a second (KnotRules::loopHoldTime).
 TEST(KnotProgress, CurlInATailIsAnAccidentalLoop) {
   engine::SurgicalKnotDef d = tightKnot(kSurgeons);
   d.loopRadius = 3e-3;
   const KnotScene s = setup(d);
   KnotProgress p;
-  const std::vector<KnotEvent> e = p.update(observe(s, 1.0));
+  EXPECT_EQ(count(p.update(observe(s, 1.0)), KnotEventKind::LoopFormed), 0);
+  EXPECT_EQ(count(p.update(observe(s, 1.5)), KnotEventKind::LoopFormed), 0);
+  const std::vector<KnotEvent> e = p.update(observe(s, 2.0));
   EXPECT_EQ(count(e, KnotEventKind::LoopFormed), 1);
+  EXPECT_EQ(p.loopsFormed(), 1);
+  EXPECT_EQ(count(p.update(observe(s, 3.0)), KnotEventKind::LoopFormed), 0);  // the same loop
   EXPECT_EQ(p.loopsFormed(), 1);
   // The loop is outside the throws: the knot itself is still read right.
   EXPECT_EQ(p.phase(), KnotPhase::Tied);
+}
+
+// A curl read for less than a second on end, twice (as the wraps of a forming throw read when a
+// reading misses the throw), is no loop.
+TEST(KnotProgress, ACurlReadForAMomentIsNoLoop) {
+  engine::SurgicalKnotDef d = tightKnot(kSurgeons);
+  const KnotScene plain = setup(d);
+  d.loopRadius = 3e-3;
+  const KnotScene curl = setup(d);
+  KnotProgress p;
+  int loops = 0;
+  for (double t : {1.0, 1.5, 1.9}) loops += count(p.update(observe(curl, t)), KnotEventKind::LoopFormed);
+  loops += count(p.update(observe(plain, 2.0)), KnotEventKind::LoopFormed);
+  for (double t : {2.5, 3.0, 3.45}) loops += count(p.update(observe(curl, t)), KnotEventKind::LoopFormed);
+  loops += count(p.update(observe(plain, 3.5)), KnotEventKind::LoopFormed);
+  EXPECT_EQ(loops, 0);
+  EXPECT_EQ(p.loopsFormed(), 0);
 }
 
 // Through one eyelet only: threading, whatever the knot.
