@@ -16,7 +16,8 @@ constexpr std::string_view kRootKeys[] = {"exercise", "time_step", "time_limit",
                                           "needle",   "thread",    "script",     "cues",     "scoring",
                                           "friction"};
 constexpr std::string_view kRequired[] = {"exercise", "geometry", "eyelets", "needle", "thread"};
-constexpr std::string_view kThreadKeys[] = {"material", "length", "segments"};
+constexpr std::string_view kThreadKeys[] = {"material", "length", "segments", "compliant"};
+constexpr std::string_view kThreadRequired[] = {"material", "length", "segments"};
 constexpr std::string_view kCueKeys[] = {"tension_warning", "instrument_force_warning", "dome_force_warning"};
 constexpr std::string_view kScoringKeys[] = {"max_score", "time",          "time_over_warning", "breakage",
                                              "collision", "collision_time", "path_length", "air_knot",
@@ -163,9 +164,11 @@ class ConfigParser {
         reader_.readReal(v, "thread.length", c.threadLength, engine::isPositive, "be positive");
       } else if (key == "segments") {
         reader_.readInt(v, "thread.segments", c.segments, 2, kMaxSegments);
+      } else if (key == "compliant") {
+        reader_.readBool(v, "thread.compliant", c.compliant);
       }
     });
-    reader_.requireKeys(map, "thread", kThreadKeys);
+    reader_.requireKeys(map, "thread", kThreadRequired);
   }
 
   void parseMaterial(const YAML::Node& v, const std::string& name, FrsDomeKnotConfig& c) {

@@ -8,7 +8,8 @@
 //   geometry: ../meshes/frs-dome/geometry.yaml   # required, relative to the config file
 //   eyelets: [top-left, top-right]    # required: two different eyelets of the geometry
 //   needle: SH-1                      # required: a preset of needles.yaml
-//   thread: {material: vicryl-3-0, length: 0.15, segments: 60}   # required, all three
+//   thread: {material: vicryl-3-0, length: 0.15, segments: 60}   # required, all three; optional
+//     compliant: true (the length constraint with the material's E A: real stretch, default rigid)
 //   script: frs-dome-knot.traj.yaml   # optional scripted trajectory, relative to the config
 //   cues: {tension_warning: 0.5, instrument_force_warning: 5, dome_force_warning: 2}   # optional
 //   scoring: {max_score: 600, time: 1, time_over_warning: 10, breakage: 100,          # optional
@@ -45,6 +46,7 @@ struct FrsDomeKnotConfig {
   engine::Material material;           ///< the thread's preset (its name is material.name)
   engine::Real threadLength = 0.15;    ///< [m]
   int segments = 60;
+  bool compliant = false;              ///< the length constraint with the material's E A (real stretch)
   std::string scriptPath;              ///< resolved; empty when there is none
   std::optional<Trajectory> script;
   CueThresholds cues;

@@ -45,6 +45,7 @@ std::optional<FrsDomeKnotWorld> buildFrsDomeKnotWorld(const FrsDomeKnotConfig& c
   w.thread.material = c.material;
   w.thread.length = c.threadLength;
   w.thread.segments = c.segments;
+  w.thread.compliant = c.compliant;
   const engine::Vec3 direction = (centres[1] - centres[0]).normalized();
   w.thread.direction = direction;
   w.thread.start = 0.5 * (centres[0] + centres[1]) - 0.5 * c.threadLength * direction;

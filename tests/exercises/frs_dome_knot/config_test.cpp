@@ -28,6 +28,7 @@ TEST(FrsDomeKnotConfig, ShippedConfig) {
   EXPECT_DOUBLE_EQ(c.material.ruptureForce, 17.4);
   EXPECT_DOUBLE_EQ(c.threadLength, 0.15);
   EXPECT_EQ(c.segments, 60);
+  EXPECT_FALSE(c.compliant);  // the paper's rigid length constraint
   EXPECT_FALSE(c.script);
   EXPECT_DOUBLE_EQ(c.cues.tensionWarning, 0.5);
   EXPECT_DOUBLE_EQ(c.scoring.pathLength, 20);
@@ -36,9 +37,11 @@ TEST(FrsDomeKnotConfig, ShippedConfig) {
 }
 
 TEST(FrsDomeKnotConfig, OverridesAndDefaults) {
-  const FrsDomeKnotConfig c = loadOk(kShipped, {"eyelets=[front-left,front-right]", "thread.segments=80"});
+  const FrsDomeKnotConfig c =
+      loadOk(kShipped, {"eyelets=[front-left,front-right]", "thread.segments=80", "thread.compliant=true"});
   EXPECT_EQ(c.eyelets[0], "front-left");
   EXPECT_EQ(c.segments, 80);
+  EXPECT_TRUE(c.compliant);
   const test::TempDir dir;
   dir.write("assets/materials.yaml", test::readText("assets/materials.yaml"));
   dir.write("assets/needles.yaml", test::readText("assets/needles.yaml"));
@@ -87,6 +90,9 @@ TEST(FrsDomeKnotConfig, ErrorsAtTheirPlace) {
        "thread.length must be positive"},
       {"eyelets: [top-left, top-right]\nneedle: SH-1\nthread: {material: vicryl-3-0, length: 0.15}\n", 5, 9,
        "missing required key 'segments' in thread"},
+      {"eyelets: [top-left, top-right]\nneedle: SH-1\nthread: {material: vicryl-3-0, length: 0.15, segments: 60, "
+       "compliant: maybe}\n",
+       5, 71, "thread.compliant must be true or false"},
       {good + "time_step: 0.1\n", 6, 12, "time_step must be positive and at most 0.01 s"},
       {good + "time_limit: soon\n", 6, 13, "time_limit must be a number"},
       {good + "cues: {tension_warning: 1.5}\n", 6, 25, "cues.tension_warning must be a fraction"},
