@@ -48,15 +48,20 @@ std::array<bool, 2> ExerciseSession::holding() const {
 }
 
 std::optional<Bounds> ExerciseSession::focus() const {
+  // The work between the eyelets, where the knot is tied: the middle half of the thread as it
+  // starts (straight through both eyelets, centred on them), and the height the drivers lift the
+  // strands to. The tails' ends may leave the frame; with the whole thread in it the knot was a
+  // few pixels across.
   const std::vector<engine::ThreadNode>& nodes = exercise_->world().threads().front().nodes();
+  const std::size_t n = nodes.size();
   Bounds b;
-  b.lo = b.hi = nodes.front().x;
-  for (const engine::ThreadNode& n : nodes) {
-    b.lo = b.lo.cwiseMin(n.x);
-    b.hi = b.hi.cwiseMax(n.x);
+  b.lo = b.hi = nodes[n / 4].x;
+  for (std::size_t i = n / 4; i <= 3 * n / 4; ++i) {
+    b.lo = b.lo.cwiseMin(nodes[i].x);
+    b.hi = b.hi.cwiseMax(nodes[i].x);
   }
-  b.lo -= engine::Vec3(0.03, 0.03, 0.01);
-  b.hi += engine::Vec3(0.03, 0.03, 0.04);
+  b.lo -= engine::Vec3(0.01, 0.02, 0.01);
+  b.hi += engine::Vec3(0.01, 0.02, 0.06);
   return b;
 }
 
