@@ -18,8 +18,8 @@ namespace {
 // undone for a reading or two as the wraps slide, and held from 9.35 to 11.7 s, winding up to
 // 1.84 turns; when the driver stops (13.15 s) the wraps settle to a half knot of 1.08 turns.
 // No rupture and no solver trouble. The strands overlap at most 3.8 um (0.03 r, within the
-// contacts' allowance of 0.1 r); the thread sinks at most 129 um (1.03 r) into a shape, at 6 s,
-// before the tail meets the strand (an open engine problem, README "Exercises"). The bounds are
+// contacts' allowance of 0.1 r); the thread sinks at most 129 um (1.03 r) into the left eyelet's
+// wire for two steps at 5.84 s (an open engine problem, README "Exercises"). The bounds are
 // the measured numbers with room for rounding, not for a different knot. About a minute
 // (Release, one core).
 constexpr double kHeldFrom = 9.35, kHeldTo = 11.7;  // [s]
