@@ -93,6 +93,18 @@ CubicBezier contactCurve(const Thread& thread, int segment, bool polyline) {
   return segmentCurve(nodes[segment].frame(), nodes[segment + 1].frame(), thread.restLength(segment));
 }
 
+const std::vector<WorldTriangle>& ContactDetector::worldTriangles(int shapeIndex, const Shape& shape) {
+  if (static_cast<int>(worldMeshes_.size()) <= shapeIndex) worldMeshes_.resize(shapeIndex + 1);
+  WorldMesh& w = worldMeshes_[shapeIndex];
+  if (w.mesh != shape.mesh || w.pose.position != shape.pose.position || w.pose.rotation != shape.pose.rotation) {
+    w.mesh = shape.mesh;
+    w.pose = shape.pose;
+    w.triangles.resize(shape.mesh->triangles().size());
+    for (int t = 0; t < static_cast<int>(w.triangles.size()); ++t) w.triangles[t] = shape.worldTriangle(t);
+  }
+  return w.triangles;
+}
+
 void ContactDetector::detect(const std::vector<Thread>& threads, const std::vector<std::vector<Vec3>>& motion,
                              const std::vector<Shape>& shapes, const ContactSettings& s, Real h, Real sweep,
                              std::vector<Contact>& out) {
@@ -238,8 +250,9 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
             local.grow(shape.pose.toLocal(Vec3((c & 1 ? b.hi : b.lo).x(), (c & 2 ? b.hi : b.lo).y(), (c & 4 ? b.hi : b.lo).z())));
           shape.mesh->query(local, triangles);
         }
+        const std::vector<WorldTriangle>* world = shape.type == ShapeType::Mesh ? &worldTriangles(sh, shape) : nullptr;
         auto surface = [&](int triangle, const Vec3& x) {
-          return triangle < 0 ? shape.closest(x) : shape.closestOnTriangle(triangle, x);
+          return triangle < 0 ? shape.closest(x) : closestOnTriangle((*world)[triangle], x);
         };
         // Per parameter kind (start vertex, interior, end vertex): the closest over the triangles.
         Contact best[3];

@@ -4,6 +4,7 @@
 // nodes for the polyline baseline the paper argues against.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "engine/collision/segment_bvh.h"
@@ -64,6 +65,16 @@ class ContactDetector {
   std::vector<int> hits_;
   std::vector<std::vector<CubicBezier>> curves_;  // contact curve of each segment
   std::vector<int> triangles_;
+  // Per shape index: a mesh's triangles in world space, kept while the shape keeps its mesh and
+  // pose (the dome never moves; transforming the corners on every query was a quarter of a
+  // knot's step).
+  struct WorldMesh {
+    std::shared_ptr<const TriangleMesh> mesh;  // held, so that its address is not reused
+    Pose pose;
+    std::vector<WorldTriangle> triangles;
+  };
+  std::vector<WorldMesh> worldMeshes_;
+  const std::vector<WorldTriangle>& worldTriangles(int shapeIndex, const Shape& shape);
 };
 
 // The segment's curve used for contacts: the Bezier of eq. 7, or the straight chord.

@@ -38,19 +38,22 @@ Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
 
 }  // namespace
 
-SurfacePoint Shape::closestOnTriangle(int triangle, const Vec3& x) const {
+WorldTriangle Shape::worldTriangle(int triangle) const {
   const auto& t = mesh->triangles()[triangle];
-  const Vec3 a = pose.toWorld(mesh->vertices()[t[0]]);
-  const Vec3 b = pose.toWorld(mesh->vertices()[t[1]]);
-  const Vec3 c = pose.toWorld(mesh->vertices()[t[2]]);
+  WorldTriangle w;
+  w.a = pose.toWorld(mesh->vertices()[t[0]]);
+  w.b = pose.toWorld(mesh->vertices()[t[1]]);
+  w.c = pose.toWorld(mesh->vertices()[t[2]]);
+  w.face = direction((w.b - w.a).cross(w.c - w.a), Vec3::UnitZ());
+  return w;
+}
+
+SurfacePoint closestOnTriangle(const WorldTriangle& t, const Vec3& x) {
   SurfacePoint s;
-  s.point = engine::closestOnTriangle(x, a, b, c);
-  const Vec3 face = direction((b - a).cross(c - a), Vec3::UnitZ());
+  s.point = closestOnTriangle(x, t.a, t.b, t.c);
   const Vec3 r = x - s.point;
   s.distance = r.norm();
-  // On the face the normal is the face's, towards the query side; at edges and corners it points
-  // from the closest point to the query.
-  s.normal = s.distance > 1e-9 ? Vec3(r / s.distance) : face;
+  s.normal = s.distance > 1e-9 ? Vec3(r / s.distance) : t.face;
   return s;
 }
 

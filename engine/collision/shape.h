@@ -27,6 +27,16 @@ struct SurfacePoint {
   Real distance = 0;
 };
 
+// A mesh triangle's corners and face normal in world space (the mesh shape's pose applied).
+struct WorldTriangle {
+  Vec3 a, b, c;
+  Vec3 face;  ///< unit normal of abc (right-handed)
+};
+
+// Distance to a triangle; on its face the normal is the face's, towards the query side, at
+// edges and corners it points from the closest point to the query.
+SurfacePoint closestOnTriangle(const WorldTriangle& t, const Vec3& x);
+
 // Local frames: a capsule and a cylinder lie along z, centred at the origin; a plane is z = 0
 // with its normal +z; a torus (a ring) lies in the xy plane around the origin.
 struct Shape {
@@ -44,7 +54,10 @@ struct Shape {
 
   SurfacePoint closest(const Vec3& x) const;
   // Distance to one triangle of a mesh shape (world space).
-  SurfacePoint closestOnTriangle(int triangle, const Vec3& x) const;
+  SurfacePoint closestOnTriangle(int triangle, const Vec3& x) const {
+    return engine::closestOnTriangle(worldTriangle(triangle), x);
+  }
+  WorldTriangle worldTriangle(int triangle) const;
   // World-space bounding box [lo, hi] (meshes: of all vertices; planes: unbounded).
   std::pair<Vec3, Vec3> bounds() const;
 };

@@ -11,6 +11,7 @@ suturesim_test(engine_solver_test
   LIBS suturesim_engine suturesim_scene)
 suturesim_test(engine_collision_test
   SOURCES collision/closest_point_test.cpp
+          collision/mesh_contact_test.cpp
   LIBS suturesim_engine)
 suturesim_test(engine_topology_test
   SOURCES topology/writhe_test.cpp topology/knot_diagram_test.cpp topology/knot_invariants_test.cpp
