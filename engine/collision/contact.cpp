@@ -225,6 +225,7 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
   // meshes, keeping the closest).
   for (int sh = 0; sh < static_cast<int>(shapes.size()); ++sh) {
     const Shape& shape = shapes[sh];
+    const std::vector<WorldTriangle>* world = shape.type == ShapeType::Mesh ? &worldTriangles(sh, shape) : nullptr;
     const auto [lo, hi] = shape.bounds();
     Aabb shapeBox;
     shapeBox.lo = lo;
@@ -250,7 +251,6 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
             local.grow(shape.pose.toLocal(Vec3((c & 1 ? b.hi : b.lo).x(), (c & 2 ? b.hi : b.lo).y(), (c & 4 ? b.hi : b.lo).z())));
           shape.mesh->query(local, triangles);
         }
-        const std::vector<WorldTriangle>* world = shape.type == ShapeType::Mesh ? &worldTriangles(sh, shape) : nullptr;
         auto surface = [&](int triangle, const Vec3& x) {
           return triangle < 0 ? shape.closest(x) : closestOnTriangle((*world)[triangle], x);
         };
@@ -276,10 +276,13 @@ void ContactDetector::detect(const std::vector<Thread>& threads, const std::vect
         // A triangle beyond any contact's reach from the ball round the control points (which
         // holds the curve) cannot give a contact: skipped, with the same result.
         Vec3 centre = Vec3::Zero();
-        for (const Vec3& p : curve.p) centre += 0.25 * p;
-        Real ball = 0;
-        for (const Vec3& p : curve.p) ball = std::max(ball, (p - centre).norm());
-        const Real reach = clearance + margin(k) + sweep + ball;
+        Real reach = 0;
+        if (world) {
+          for (const Vec3& p : curve.p) centre += 0.25 * p;
+          Real ball = 0;
+          for (const Vec3& p : curve.p) ball = std::max(ball, (p - centre).norm());
+          reach = clearance + margin(k) + sweep + ball;
+        }
         for (int t : triangles) {
           if (t >= 0 && surface(t, centre).distance > reach) continue;
           consider(0, t, 0);

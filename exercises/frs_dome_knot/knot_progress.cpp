@@ -86,16 +86,19 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
 
   // New loops count once they have been read for loopHoldTime on end; fewer lower the count.
   const std::size_t loops = o.knot.loops.size();
-  if (loops > loopCount_ && loopsSeen_ <= loopCount_) loopsSeenSince_ = t;
-  loopsSeen_ = loops;
   if (loops <= loopCount_) {
     loopCount_ = loops;
-  } else if (t - loopsSeenSince_ >= rules_.loopHoldTime - 1e-9) {
-    loopsFormed_ += static_cast<int>(loops - loopCount_);
-    loopCount_ = loops;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%zu loops (read since %.2f s)", loops, loopsSeenSince_);
-    emit(out, t, KnotEventKind::LoopFormed, buf);
+    newLoopsSince_.reset();
+  } else {
+    if (!newLoopsSince_) newLoopsSince_ = t;
+    if (t - *newLoopsSince_ >= rules_.loopHoldTime - 1e-9) {
+      loopsFormed_ += static_cast<int>(loops - loopCount_);
+      loopCount_ = loops;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%zu loops (read since %.2f s)", loops, *newLoopsSince_);
+      emit(out, t, KnotEventKind::LoopFormed, buf);
+      newLoopsSince_.reset();
+    }
   }
 
   // Tight: knotted and drawn together; seated or in the air is judged when it tightens.

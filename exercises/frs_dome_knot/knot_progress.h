@@ -5,6 +5,7 @@
 // tightness, the tails cut by the scissors, the time limit. Pure: observations in, events out.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,8 +108,7 @@ class KnotProgress {
   std::size_t throwCount_ = 0;
   engine::SurgicalKnotClass class_ = engine::SurgicalKnotClass::None;
   std::size_t loopCount_ = 0;      ///< loops counted and still read
-  std::size_t loopsSeen_ = 0;      ///< loops read at the last observation
-  double loopsSeenSince_ = 0;      ///< [s] since when more than loopCount_ have been read
+  std::optional<double> newLoopsSince_;  ///< [s] since when more than loopCount_ have been read
   int loopsFormed_ = 0;
   int cuts_ = 0, tailCuts_ = 0, cutsBeforeTied_ = 0, ruptures_ = 0;
   double completionTime_ = 0;

@@ -39,7 +39,7 @@ TEST(MeshContact, TheDetectorFollowsAMovedMesh) {
   ASSERT_FALSE(contacts.empty());
   EXPECT_NEAR(deepest(), 1e-4 - 0.125e-3 - settings.tolerance, 1e-12);
 
-  // Lowered 0.1 mm: the thread now rests exactly on it, no overlap.
+  // Lowered 0.1 mm: 75 um clear, still within the contact margin (the thread's radius).
   square.pose.position = Vec3(0, 0, -1e-4);
   detector.detect(threads, still, {square}, settings, 1e-3, 1e-3, contacts);
   ASSERT_FALSE(contacts.empty());

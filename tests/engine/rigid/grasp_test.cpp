@@ -104,11 +104,13 @@ TEST(Grasp, TheThreadLeavesTurningJawsInTheirPlane) {
   std::printf("turning jaws: deepest overlap with a shape %.2e m, thread %.2e m off the jaw plane 1 mm out\n",
               deepest, offPlane);
   EXPECT_LT(turned.angularDistance(target.orientation), 1e-9);  // the quarter turn is done
-  // The contacts' allowance: a tenth of the thread radius, 12.5 um (World::checkEndGaps).
+  // Turning with the jaws, the thread stays clear of them, within the contacts' allowance (a tenth
+  // of its radius, 12.5 um; World::checkEndGaps). Without the rows this reads 1e-7 m too, since
+  // the contacts inside the jaws are dropped: it guards the rows, not the fault they mend.
   EXPECT_LT(deepest, 0.1 * 0.5 * d.material.collisionDiameter);
-  // Linearised rows, closed each step: the exits stay within round-off of a tilt of the plane
-  // in one step at the 10 rad/s limit (1 mm x 10 rad/s x 1 ms = 10 um) of it.
-  EXPECT_LT(offPlane, 0.1 * jawRadius);
+  // The rows close the whole error each step, so the exits stay within one step's tilt of the
+  // plane at the 10 rad/s limit (1 mm x 10 rad/s x 1 ms = 10 um; measured 5e-10 m).
+  EXPECT_LT(offPlane, 0.01 * jawRadius);
 }
 
 // A thread clamped at one end, grasped at the other and pulled straight away at 0.5 m/s: it
