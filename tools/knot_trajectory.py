@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""The FRS dome knot's first throw as a scripted trajectory (exercises/trajectory.h format).
+"""The FRS dome knot's first throw, and an air knot, as scripted trajectories (exercises/trajectory.h).
 
-    python3 tools/knot_trajectory.py assets/trajectories/frs-dome-knot-first-throw.yaml
+    python3 tools/knot_trajectory.py first-throw assets/trajectories/frs-dome-knot-first-throw.yaml
+    python3 tools/knot_trajectory.py air-knot assets/trajectories/frs-dome-knot-air-knot.yaml
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
 eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
@@ -12,8 +13,16 @@ legs, no knot), and turning with its orbit so that the tail always leaves its ja
 strand (else the tail winds round its own jaws; 3 s a turn wound it so hard against the strand
 that the two overlapped by 0.2 mm once the jaws held the thread in their plane). Even so the
 settled wraps lie round the jaws and the strand together, which is why a plain pull cannot
-tighten them (README, "Exercises", tightening). The knot recogniser reads the throw from the
-thread as it forms; it needs the thread at 120 segments (`--set thread.segments=120`). What it does and does not do yet: README, "Exercises".
+tighten them (README, "Exercises", tightening). So the throw ends with the driver turning about
+its tip until its jaws point along -x, out of the wraps, which leave a half knot.
+
+The air knot goes on from there: the right driver tensions the long strand across to the left
+(2 s), then both pull slowly and crossed (4.5 s), the tail to +x and the strand to -x, which
+closes the throw above the right eyelet, 10 mm from the ring: tight, but in the air. Faster or
+longer pulls let the last wrap slip and the legs part (README, "Exercises").
+
+The knot recogniser reads the throw from the thread as it forms; it needs the thread at 120
+segments (`--set thread.segments=120`). What it does and does not do yet: README, "Exercises".
 """
 import math
 import sys
@@ -126,19 +135,41 @@ def first_throw():
         left.move(period / 12, pos=(strand[0] + rho * math.cos(a), strand[1] + rho * math.sin(a), z0 + (z1 - z0) * f),
                   q=jaws_down_holding_thread_along(a - math.pi), stop=(k == n))
     right.hold(left.t)
+    # 5. the jaws turned about the tip out of the wraps, to point along -x
+    left.move(1.5, q=quat((-1, 0, 0), (0, 1, 0), (0, 0, -1)))
+    right.hold(left.t)
     scissors.hold(left.t)
     return [left, right, scissors]
 
 
+def air_knot():
+    left, right, scissors = first_throw()
+    # 6. the long strand tensioned across the knot to the left
+    right.move(2.0, pos=(-0.045, 0.007, 0.115))
+    left.hold(right.t)
+    # 7. the slow crossed pull: the tail to +x, the strand to -x
+    left.move(4.5, pos=(0.0285, -0.009, 0.098))
+    right.move(4.5, pos=(-0.054, 0.007, 0.115))
+    # 8. held, the knot closed above the right eyelet
+    end = left.t + 2.0
+    for tr in (left, right, scissors):
+        tr.hold(end)
+    return [left, right, scissors]
+
+
+TRAJECTORIES = {"first-throw": (first_throw, "first throw"), "air-knot": (air_knot, "first throw tightened in the air")}
+
+
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: knot_trajectory.py OUT.yaml")
-    tracks = first_throw()
-    with open(sys.argv[1], "w") as f:
-        f.write("# The FRS dome knot's first throw through the physics, written by tools/knot_trajectory.py\n"
+    if len(sys.argv) != 3 or sys.argv[1] not in TRAJECTORIES:
+        sys.exit("usage: knot_trajectory.py first-throw|air-knot OUT.yaml")
+    make, what = TRAJECTORIES[sys.argv[1]]
+    tracks = make()
+    with open(sys.argv[2], "w") as f:
+        f.write(f"# The FRS dome knot's {what} through the physics, written by tools/knot_trajectory.py\n"
                 "# (its docstring says how). Run with --set thread.segments=120:\n"
                 "#   suturesim run frs-dome-knot --headless --set thread.segments=120 \\\n"
-                "#     --script assets/trajectories/frs-dome-knot-first-throw.yaml\n"
+                f"#     --script {sys.argv[2]}\n"
                 "# Format: exercises/trajectory.h (positions [m], times [s], jaw [rad]: 0 closed, 0.6 open).\n"
                 "keyframes:\n")
         for tr in tracks:

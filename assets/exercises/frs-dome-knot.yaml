@@ -28,13 +28,19 @@ cues:
   instrument_force_warning: 5.0   # [N] on an instrument from its contacts
   dome_force_warning: 2.0         # [N] contact force on the dome or an eyelet
 
+# The task draws the two eyelets together until they touch, so they give: each on a spring.
+# Stiffness, damping and moving mass are assumptions: 2 N moves an eyelet 13 mm, and 1 N s/m is
+# 0.9 of critical damping (2 sqrt(k m) = 1.1 N s/m), so an eyelet settles without ringing.
+eyelet_mount: {stiffness: 150, damping: 1.0, mass: 2.0e-3}
+
 # Coulomb friction of the thread on the dome's skin, on the eyelets and on itself: assumptions
-# (silicone skin against braided suture is grippy, a smooth metal ring less so; thread on thread
-# is the engine's default). The shared data has no measured coefficient for any of them.
+# (silicone skin against braided suture is grippy, a smooth metal ring less so). The shared data
+# has no measured coefficient; braided sutures grip more than monofilaments (Surg Gynecol Obstet
+# 1985;161:12-6), and at 0.1 on itself the first throw slips open when pulled (README, Exercises).
 friction:
   dome: 0.3
   eyelets: 0.2
-  thread: 0.1
+  thread: 0.3
 
 # Score = max_score - penalties, not below 0: the FLS form "600 - time - penalties" (CSV rows
 # fls5_score_formula, tassl_formula). One point per second as in FLS; the other weights are

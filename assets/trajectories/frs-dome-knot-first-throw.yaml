@@ -43,6 +43,8 @@ keyframes:
   - {time: 12.767, instrument: left_driver, position: [0.00710, -0.00779, 0.09852], orientation: {quaternion: [0.683013, 0.183013, 0.683013, -0.183013]}, jaw: 0.00}
   - {time: 13.100, instrument: left_driver, position: [0.01160, -0.00900, 0.09800], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
   - {time: 13.150, instrument: left_driver, position: [0.01160, -0.00900, 0.09800], orientation: {quaternion: [0.707107, 0.000000, 0.707107, -0.000000]}, jaw: 0.00}
+  - {time: 14.650, instrument: left_driver, position: [0.01160, -0.00900, 0.09800], orientation: {quaternion: [0.000000, 0.000000, 1.000000, 0.000000]}, jaw: 0.00}
+  - {time: 14.700, instrument: left_driver, position: [0.01160, -0.00900, 0.09800], orientation: {quaternion: [0.000000, 0.000000, 1.000000, 0.000000]}, jaw: 0.00}
   - {time: 0.000, instrument: right_driver, position: [0.08200, 0.00700, 0.10500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
   - {time: 0.500, instrument: right_driver, position: [0.08200, 0.00700, 0.08930], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
   - {time: 0.550, instrument: right_driver, position: [0.08200, 0.00700, 0.08930], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
@@ -58,6 +60,8 @@ keyframes:
   - {time: 4.100, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 13.100, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 13.150, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 14.650, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 14.700, instrument: right_driver, position: [0.01860, 0.00700, 0.15500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 0.000, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
-  - {time: 13.100, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
-  - {time: 13.150, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
+  - {time: 14.650, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
+  - {time: 14.700, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}

@@ -87,13 +87,14 @@ TEST_F(exercise_cli, RestingRecordingReplays) {
 // The shipped recording (the whole of assets/trajectories/frs-dome-knot-first-throw.yaml, with
 // its --set thread.segments=120) replays with every hash, and its report holds what the physics
 // did, measured when it was recorded: the right driver holds the needle, the left driver grasps
-// the left tail once and winds it round the long strand, and the recogniser reads a left-handed
-// half knot through both eyelets, not yet tight; the thread never breaks. About a minute.
+// the left tail once, winds it round the long strand and turns its jaws out of the wraps, and
+// the recogniser reads a left-handed half knot through both eyelets, not yet tight; the thread
+// never breaks. About a minute.
 TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
   const std::string rec = "assets/recordings/frs-dome-knot-first-throw.rec";
   const Result r = run("replay " + rec + " --headless --verify --report " + path("r.json"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("replay: 13650 steps (t = 13.650 s), 14 of 14 state hashes match"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("replay: 15200 steps (t = 15.200 s), 16 of 16 state hashes match"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const std::string json = readFile(dir_ / "r.json");
   for (const char* fragment :
@@ -103,20 +104,20 @@ TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
         "\"total\": 0,", "\"needle_bends\": 0", "\"diverged_steps\": 0", "\"solver_failures\": 0"})
     EXPECT_NE(json.find(fragment), std::string::npos) << fragment << "\n" << json.substr(0, 4000);
   // The events (KnotRules::throwHoldTime): threaded, then the throw and its class once held for
-  // 0.5 s (read from 9.30 s); every reading taken as it came, the flicker made 27 (measured on
+  // 0.5 s (read from 9.35 s); every reading taken as it came, the flicker made 27 (measured on
   // the session before its spiral was lowered).
   std::vector<std::string> kinds;
   for (std::size_t at = json.find("\"kind\": \""); at != std::string::npos; at = json.find("\"kind\": \"", at + 1))
     kinds.push_back(json.substr(at + 9, json.find('"', at + 9) - at - 9));
   EXPECT_EQ(kinds, (std::vector<std::string>{"threaded", "throw-tied", "knot-class"}));
-  EXPECT_NE(json.find("(read since 9.30 s)"), std::string::npos);
+  EXPECT_NE(json.find("(read since 9.35 s)"), std::string::npos);
   const auto number = [&](const std::string& key) {
     const std::size_t at = json.find("\"" + key + "\": ");
     return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
   };
   // A replay is exact: equal to all digits printed when recorded.
-  EXPECT_NEAR(number("turns"), 1.116976, 1e-6);
-  EXPECT_NEAR(number("max_tension"), 0.417036, 1e-6);
+  EXPECT_NEAR(number("turns"), 1.324343, 1e-6);
+  EXPECT_NEAR(number("max_tension"), 0.354606, 1e-6);
   const std::string pathKey = "\"path_length\": {\"left_driver\": ";
   const std::size_t path = json.find(pathKey);
   ASSERT_NE(path, std::string::npos);

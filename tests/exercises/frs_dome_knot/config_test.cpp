@@ -34,16 +34,19 @@ TEST(FrsDomeKnotConfig, ShippedConfig) {
   EXPECT_DOUBLE_EQ(c.scoring.pathLength, 20);
   EXPECT_DOUBLE_EQ(c.domeFriction, 0.3);
   EXPECT_DOUBLE_EQ(c.eyeletFriction, 0.2);
-  EXPECT_DOUBLE_EQ(c.threadFriction, 0.1);
-  EXPECT_FALSE(c.eyeletMount);  // fixed eyelets
+  EXPECT_DOUBLE_EQ(c.threadFriction, 0.3);
+  ASSERT_TRUE(c.eyeletMount);  // sprung eyelets
+  EXPECT_DOUBLE_EQ(c.eyeletMount->stiffness, 150);
+  EXPECT_DOUBLE_EQ(c.eyeletMount->damping, 1.0);
+  EXPECT_DOUBLE_EQ(c.eyeletMount->mass, 2.0e-3);
 }
 
 TEST(FrsDomeKnotConfig, OverridesAndDefaults) {
   const FrsDomeKnotConfig c =
       loadOk(kShipped, {"eyelets=[front-left,front-right]", "thread.segments=80", "thread.compliant=true",
-                        "friction.thread=0.3"});
+                        "friction.thread=0.5"});
   EXPECT_EQ(c.eyelets[0], "front-left");
-  EXPECT_DOUBLE_EQ(c.threadFriction, 0.3);
+  EXPECT_DOUBLE_EQ(c.threadFriction, 0.5);
   EXPECT_EQ(c.segments, 80);
   EXPECT_TRUE(c.compliant);
   const test::TempDir dir;

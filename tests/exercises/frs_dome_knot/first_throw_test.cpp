@@ -1,6 +1,7 @@
 // The shipped first-throw trajectory (tools/knot_trajectory.py) through the physics: the left
 // driver winds the left tail 2.25 turns round the long strand, which the right driver stands up
-// above its eyelet by the needle, and the knot recogniser reads the throw from the thread.
+// above its eyelet by the needle, then turns its jaws out of the wraps; the knot recogniser reads
+// the throw from the thread.
 
 #include <gtest/gtest.h>
 
@@ -15,15 +16,16 @@ namespace exercises {
 namespace {
 
 // Measured (120 segments, the x86-64-v3 build, the targets sampled at the start of each step as
-// the CLI run that recorded the shipped session does): one left-handed throw is read from 8.6 s
-// on, missed for up to 4 readings as the wraps slide (9.1 to 9.25 s), held from 9.3 to 11.85 s,
-// winding up to 1.87 turns; then missed for up to 3 readings on end (11.9 to 12.0 s) until,
-// when the driver stops (13.15 s), the wraps settle to a half knot of 1.12 turns.
-// No rupture and no solver trouble. The strands overlap at most 3.7 um (0.03 r, within the
-// contacts' allowance of 0.1 r); the thread sinks at most 127 um (1.02 r) into a shape, for two
-// steps at 12.93 s (an open engine problem, README "Exercises"). The bounds are the measured
+// the CLI run that recorded the shipped session does; the shipped config's thread friction 0.3
+// and sprung eyelets): one left-handed throw is read from 8.6 s on, missed for up to 5 readings
+// as the wraps slide (9.1 to 9.3 s), held from 9.35 to 11.9 s, winding up to 1.86 turns; then
+// missed now and then (11.95 to 13.15 s) while the wraps lie round the closed jaws. From 13.2 s,
+// as the jaws turn out of them, it is read at every reading and settles to a half knot of 1.32
+// turns. No rupture and no solver trouble. The strands overlap at most 4.4 um (0.04 r, within
+// the contacts' allowance of 0.1 r); the thread sinks at most 115 um (0.92 r) into a shape, for
+// two steps at 5.85 s (an open engine problem, README "Exercises"). The bounds are the measured
 // numbers with room for rounding, not for a different knot. About a minute (Release, one core).
-constexpr double kHeldFrom = 9.30, kHeldTo = 11.85;  // [s]
+constexpr double kHeldFrom = 9.35, kHeldTo = 11.90, kJawsOut = 13.20;  // [s]
 
 TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml", {"thread.segments=120"});
@@ -38,7 +40,7 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   const int steps = static_cast<int>(std::lround((script.trajectory->endTime() + 0.5) / h));
   InstrumentTargets targets = ex->restingTargets();
   double maxTurns = 0, maxThreadPenetration = 0, maxShapePenetration = 0;
-  int readings = 0, leftThrows = 0, observations = 0;
+  int readings = 0, leftThrows = 0, observations = 0, settledReadings = 0, settledThrows = 0;
   bool trouble = false;
   for (int k = 1; k <= steps; ++k) {
     script.trajectory->sample(ex->world().time(), targets);  // as the CLI run that recorded it
@@ -49,10 +51,15 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
     if (ex->observations() == observations) continue;
     observations = ex->observations();
     const double t = ex->world().time();
-    if (t < kHeldFrom - 1e-9 || t > kHeldTo + 1e-9) continue;
     const engine::SurgicalKnotReport& knot = ex->progress().lastReading();
+    const bool leftThrow = knot.throws.size() == 1 && knot.throws[0].handedness == engine::Handedness::Left;
+    if (t >= kJawsOut - 1e-9) {
+      ++settledReadings;
+      settledThrows += leftThrow ? 1 : 0;
+    }
+    if (t < kHeldFrom - 1e-9 || t > kHeldTo + 1e-9) continue;
     ++readings;
-    if (knot.throws.size() == 1 && knot.throws[0].handedness == engine::Handedness::Left) {
+    if (leftThrow) {
       ++leftThrows;
       maxTurns = std::max(maxTurns, static_cast<double>(knot.throws[0].turns));
     }
@@ -75,6 +82,9 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   EXPECT_EQ(readings, 52);
   EXPECT_EQ(leftThrows, readings);
   EXPECT_GT(maxTurns, 1.85);
+  // With the jaws out of the wraps, every reading (13.2 to 15.2 s) is the throw.
+  EXPECT_EQ(settledReadings, 41);
+  EXPECT_EQ(settledThrows, settledReadings);
   // Settled: a half knot, through the eyelets, not yet tight.
   const ExerciseOutcome o = ex->outcome();
   EXPECT_EQ(o.phase, KnotPhase::Throwing);
@@ -82,12 +92,12 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   ASSERT_EQ(o.throws.size(), 1u);
   EXPECT_EQ(o.throws[0].handedness, engine::Handedness::Left);
   EXPECT_FALSE(o.throws[0].isDouble);
-  EXPECT_NEAR(o.throws[0].turns, 1.12, 0.1);
+  EXPECT_NEAR(o.throws[0].turns, 1.32, 0.01);
   EXPECT_TRUE(o.threaded);
   EXPECT_FALSE(o.tight);
   // A reading that misses the throw may read its wraps as a loop, never for a second on end.
   EXPECT_EQ(o.loops, 0);
-  // The 13 changes of the reading give one throw, tied once held for KnotRules::throwHoldTime.
+  // The 9 changes of the reading give one throw, tied once held for KnotRules::throwHoldTime.
   int tied = 0, undone = 0;
   for (const KnotEvent& e : o.events) {
     tied += e.kind == KnotEventKind::ThrowTied ? 1 : 0;
