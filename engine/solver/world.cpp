@@ -13,6 +13,9 @@ namespace {
 
 // No part of a suture moves this fast; beyond it the step is reported as diverged [m/s].
 constexpr Real kDivergenceSpeed = 1e3;
+// A contact may end a step this far into a surface, a fraction of the thread radius: the issue's
+// penetration limit. Deeper, and deeper than at the start, the step is redone in halves.
+constexpr Real kAllowedPenetration = 0.1;
 
 bool stateFinite(const Thread& thread) {
   for (const ThreadNode& n : thread.nodes())
@@ -173,18 +176,7 @@ void World::buildCollisionShapes(const std::map<int, InstrumentPose>& next, Real
   }
 }
 
-void World::dropHeldContacts() {
-  // Between the closed jaws, inside their length: the region the attachment holds.
-  auto held = [this](const Contact& c) {
-    if (c.threadThread() || shapeOwner_[c.shape] < 0) return false;
-    const InstrumentState& s = instruments_.at(shapeOwner_[c.shape]);
-    if (!s.grasp.active() || s.grasp.thread != c.a.thread) return false;
-    const Vec3 local = s.pose.orientation.conjugate() * (c.pointA - s.pose.tip);
-    const InstrumentGeometry& g = s.def.geometry;
-    return local.x() > -g.jawLength - g.jawRadius && local.x() < g.jawRadius && std::abs(local.z()) < g.jawRadius &&
-           std::abs(local.y()) < g.jawRadius;
-  };
-  contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(), held), contacts_.end());
+void World::forgetPartedCutEnds() {
   // The two ends a cut made start where the node was, overlapping by a whole diameter: the
   // blades part them, not a contact (pushing them apart a diameter in one step is no contact's
   // correction). They collide again once they are clear of each other.
@@ -197,6 +189,21 @@ void World::dropHeldContacts() {
                                   return (head.nodes().back().x - tail.nodes().front().x).norm() > clear;
                                 }),
                  cutEnds_.end());
+}
+
+void World::dropHeldContacts() {
+  // Between the closed jaws, inside their length: the region the attachment holds.
+  auto held = [this](const Contact& c) {
+    if (c.threadThread() || shapeOwner_[c.shape] < 0) return false;
+    const InstrumentState& s = instruments_.at(shapeOwner_[c.shape]);
+    if (!s.grasp.active() || s.grasp.thread != c.a.thread) return false;
+    const Vec3 local = s.pose.orientation.conjugate() * (c.pointA - s.pose.tip);
+    const InstrumentGeometry& g = s.def.geometry;
+    return local.x() > -g.jawLength - g.jawRadius && local.x() < g.jawRadius && std::abs(local.z()) < g.jawRadius &&
+           std::abs(local.y()) < g.jawRadius;
+  };
+  contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(), held), contacts_.end());
+  // The two ends a cut made (forgetPartedCutEnds) do not collide with each other.
   auto cutPair = [this](const Contact& c) {
     if (!c.threadThread()) return false;
     for (const CutEnds& e : cutEnds_) {
@@ -526,13 +533,14 @@ void World::restore(const Snapshot& s) {
 }
 
 StepReport World::advance(Real h, int depth) {
-  // Backward Euler linearised once is only as good as its linearisation: a step in which nodes
-  // or segment chords turn far (a coiled thread released, a whip) is redone as two half steps,
-  // down to an eighth of h. The criterion depends on the state alone, so replays stay
-  // deterministic. Threads break only at the end of a step that is kept, so that a violent
-  // step's tensions break nothing.
+  // Backward Euler linearised once is only as good as its linearisation: a step in which nodes'
+  // axes or segment chords turn far (a coiled thread released, a whip) is redone as two half
+  // steps, down to a 32nd of h. A node's spin about its own axis does not count: it moves no
+  // control point of the curve (eq. 7 uses the axis alone), and the beams' torsion is linear in
+  // it. The criterion depends on the state alone, so replays stay deterministic. Threads break
+  // only at the end of a step that is kept, so that a violent step's tensions break nothing.
   constexpr int kMaxDepth = 5;
-  constexpr Real kMaxTurn = 0.3;  // rotation of a node or of a segment's chord in one step [rad]
+  constexpr Real kMaxTurn = 0.3;  // turn of a node's axis or of a segment's chord in one step [rad]
   WorldDef def = def_;
   def.timeStep = h;
   const Snapshot before = snapshot();
@@ -568,11 +576,11 @@ StepReport World::advance(Real h, int depth) {
   for (std::size_t k = 0; k < before.nodes.size() && !violent; ++k) {
     const auto& now = threads_[k].nodes();
     const auto& was = before.nodes[k];
-    for (std::size_t i = 0; i < now.size(); ++i) violent |= now[i].q.angularDistance(was[i].q) > kMaxTurn;
-    for (std::size_t i = 0; i + 1 < now.size(); ++i) {
-      const Vec3 a = was[i + 1].x - was[i].x, b = now[i + 1].x - now[i].x;
-      violent |= a.cross(b).norm() > std::sin(kMaxTurn) * a.norm() * b.norm() || a.dot(b) < 0;
-    }
+    const auto turnsFar = [&](const Vec3& a, const Vec3& b) {
+      return a.cross(b).norm() > std::sin(kMaxTurn) * a.norm() * b.norm() || a.dot(b) < 0;
+    };
+    for (std::size_t i = 0; i < now.size(); ++i) violent |= turnsFar(was[i].q * Vec3::UnitX(), now[i].q * Vec3::UnitX());
+    for (std::size_t i = 0; i + 1 < now.size(); ++i) violent |= turnsFar(was[i + 1].x - was[i].x, now[i + 1].x - now[i].x);
   }
   if (!violent) return keep(report);
   restore(before);
@@ -636,6 +644,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
     for (int i = 0; i < t.nodeCount(); ++i)
       motion_[k][i] = prepared_[k] ? Vec3(solvers_[k].freeVelocity(i).head<3>()) : t.nodes()[i].v;
   }
+  forgetPartedCutEnds();
   detector_.detect(threads_, motion_, collisionShapes_, def.contact, def.timeStep, 2 * longest, contacts_);
   dropHeldContacts();
   dropSwageContacts();
@@ -649,6 +658,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
     if (c.threadThread()) report.maxThreadPenetration = std::max(report.maxThreadPenetration, penetration);
     else report.maxShapePenetration = std::max(report.maxShapePenetration, penetration);
   }
+  const Real startThread = report.maxThreadPenetration, startShape = report.maxShapePenetration;
   report.contacts = static_cast<int>(contacts_.size());
 
   dv_.assign(K, {});
@@ -689,6 +699,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
     report.maxGraspError = std::max(report.maxGraspError, (p - (s.pose.tip + s.pose.orientation * g.anchor)).norm());
   }
   checkEndGaps(def, report);
+  if (report.nanCount == 0) checkNewContacts(def, startThread, startShape, report);
 
   for (const Thread& thread : threads_) {
     for (int i = 0; i < thread.segmentCount(); ++i) {
@@ -704,12 +715,11 @@ World::EndGap World::endGap(const Contact& c, const WorldDef& def) const {
   // The contact rows are linear in the step; a step that moves far against the radius (a strand
   // sliding off another, a fast turn) can end deeper than they allow, or through; a strand that
   // went through counts as deep.
-  constexpr Real kAllowed = 0.1;  // of the thread radius: the penetration limit
   const bool polyline = def.contact.polyline;
   const Thread& ta = threads_[c.a.thread];
   const CubicBezier ca = contactCurve(ta, c.a.segment, polyline);
   const Real ra = 0.5 * ta.material().collisionDiameter;
-  EndGap e{c.a, c.b, c.normal, 0, kAllowed * ra};
+  EndGap e{c.a, c.b, c.normal, 0, kAllowedPenetration * ra};
   if (c.threadThread()) {
     const Thread& tb = threads_[c.b.thread];
     const CubicBezier cb = contactCurve(tb, c.b.segment, polyline);
@@ -728,7 +738,7 @@ World::EndGap World::endGap(const Contact& c, const WorldDef& def) const {
     if (through) e.normal = c.normal;
     else if (distance > 1e-9 * (ra + rb)) e.normal = d / distance;
     e.gap = (through ? -distance : distance) - ra - rb - def.contact.tolerance;
-    e.allowed = kAllowed * std::min(ra, rb);
+    e.allowed = kAllowedPenetration * std::min(ra, rb);
   } else {
     const Shape& shape = collisionShapes_[c.shape];
     const Vec3 p = ca.position(c.a.u);
@@ -841,6 +851,27 @@ void World::checkEndGaps(const WorldDef& def, StepReport& report) const {
     // Beyond the allowance and deeper than at the start (by more than round-off and the sway of
     // a resting contact): a resting overlap, the initial sagitta of a wrap, is not this step's.
     report.contactOverrun |= penetration > e.allowed && c.gap - e.gap > 0.1 * e.allowed;
+  }
+}
+
+void World::checkNewContacts(const WorldDef& def, Real startThread, Real startShape, StepReport& report) {
+  // The rows hold the contacts found at the start and in the free motion's reach; another
+  // contact's push (a strand squeezed between a jaw and the strand it wraps) can drive a stretch
+  // of thread into a surface no row held, within the step: found here at the end positions.
+  const int K = static_cast<int>(threads_.size());
+  motion_.resize(K);
+  for (int k = 0; k < K; ++k) motion_[k].assign(threads_[k].nodeCount(), Vec3::Zero());
+  std::swap(contacts_, endContacts_);
+  detector_.detect(threads_, motion_, collisionShapes_, def.contact, def.timeStep, 0, contacts_);
+  dropHeldContacts();
+  dropSwageContacts();
+  std::swap(contacts_, endContacts_);
+  for (const Contact& c : endContacts_) {
+    const Real penetration = std::max<Real>(0, -(c.gap + def.contact.tolerance));
+    const Real allowed = kAllowedPenetration * 0.5 * threads_[c.a.thread].material().collisionDiameter;
+    Real& deepest = c.threadThread() ? report.maxThreadPenetration : report.maxShapePenetration;
+    deepest = std::max(deepest, penetration);
+    report.contactOverrun |= penetration > allowed && penetration > (c.threadThread() ? startThread : startShape) + 0.1 * allowed;
   }
 }
 

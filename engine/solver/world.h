@@ -150,6 +150,9 @@ class World {
   // Drops the contacts of a grasped thread inside the jaws that hold it (the attachment holds it
   // there), and those between the two ends of a cut until they part.
   void dropHeldContacts();
+  // Forgets the cuts whose two ends have parted (their contacts count again); at the start of a
+  // (sub)step only, so that a step redone in halves starts from the same cuts.
+  void forgetPartedCutEnds();
   // The ends of a cut (the head thread's last segment, the tail thread's first) until they part.
   struct CutEnds {
     int head, tail;
@@ -164,6 +167,9 @@ class World {
   // The contacts' gaps at the end of the step, along their normals: adds them to the report's
   // penetrations and flags the step when one went deeper than allowed.
   void checkEndGaps(const WorldDef& def, StepReport& report) const;
+  // Contacts at the end positions that the step's rows did not hold: one that ends deeper than
+  // the allowance and than the step began marks the step for halves.
+  void checkNewContacts(const WorldDef& def, Real startThread, Real startShape, StepReport& report);
 
   // Needles (engine/rigid/needle.h). Where a needle ends the (sub)step whose instrument poses
   // are `next`: with its driver, or where it rests.
@@ -211,6 +217,7 @@ class World {
   ContactDetector detector_;
   std::vector<Contact> contacts_;
   std::vector<std::vector<Vec3>> motion_;  // per thread and node: the step's predicted velocity
+  std::vector<Contact> endContacts_;      // checkNewContacts' contacts at the step's end
   std::map<std::uint64_t, Vec3> warmStart_;  // contact key -> last world-frame impulse
 
   // Constraint rows for the Gauss-Seidel solve: entries, kinds and targets.

@@ -104,20 +104,20 @@ TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
         "\"total\": 0,", "\"needle_bends\": 0", "\"diverged_steps\": 0", "\"solver_failures\": 0"})
     EXPECT_NE(json.find(fragment), std::string::npos) << fragment << "\n" << json.substr(0, 4000);
   // The events (KnotRules::throwHoldTime): threaded, then the throw and its class once held for
-  // 0.5 s (read from 9.35 s); every reading taken as it came, the flicker made 27 (measured on
+  // 0.5 s (read from 8.60 s); every reading taken as it came, the flicker made 27 (measured on
   // the session before its spiral was lowered).
   std::vector<std::string> kinds;
   for (std::size_t at = json.find("\"kind\": \""); at != std::string::npos; at = json.find("\"kind\": \"", at + 1))
     kinds.push_back(json.substr(at + 9, json.find('"', at + 9) - at - 9));
   EXPECT_EQ(kinds, (std::vector<std::string>{"threaded", "throw-tied", "knot-class"}));
-  EXPECT_NE(json.find("(read since 9.35 s)"), std::string::npos);
+  EXPECT_NE(json.find("(read since 8.60 s)"), std::string::npos);
   const auto number = [&](const std::string& key) {
     const std::size_t at = json.find("\"" + key + "\": ");
     return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
   };
   // A replay is exact: equal to all digits printed when recorded.
-  EXPECT_NEAR(number("turns"), 1.324343, 1e-6);
-  EXPECT_NEAR(number("max_tension"), 0.354606, 1e-6);
+  EXPECT_NEAR(number("turns"), 1.322620, 1e-6);
+  EXPECT_NEAR(number("max_tension"), 0.340222, 1e-6);
   const std::string pathKey = "\"path_length\": {\"left_driver\": ";
   const std::size_t path = json.find(pathKey);
   ASSERT_NE(path, std::string::npos);

@@ -113,6 +113,45 @@ TEST(Rupture, PulledThreadBreaksOnceAtMostLoadedSegment) {
     for (const ThreadSegment& seg : t.segments()) EXPECT_LT(seg.tension, 0.01);
 }
 
+// A free straight thread (5 cm, no gravity) spun at 600 rad/s turns 0.6 rad a step, twice the
+// turn above which World::advance halves a step. About its own axis the spin is one step, exact
+// (a free rigid spin about a principal axis: no strain, no gyroscopic torque); about an axis
+// across it, the nodes' axes and the chords turn and the step is subdivided.
+TEST(Spin, AboutTheThreadsOwnAxisIsOneStep) {
+  const Real h = 1e-3, omega = 600;
+  for (const Vec3& axis : {Vec3::UnitX().eval(), Vec3::UnitZ().eval()}) {
+    WorldDef def;
+    def.timeStep = h;
+    def.gravity.setZero();
+    World world(def);
+    ThreadDef d;
+    d.material = test::vicryl30();
+    d.length = 0.05;
+    d.segments = 20;
+    world.createThread(d);
+    std::vector<ThreadNode>& nodes = world.threads()[0].nodes();
+    const Vec3 centre = 0.5 * (nodes.front().x + nodes.back().x);
+    for (ThreadNode& n : nodes) {
+      n.w = omega * axis;
+      n.v = n.w.cross(n.x - centre);
+    }
+    const std::vector<ThreadNode> before = nodes;
+    const StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0);
+    if (axis.x() == 1) {
+      EXPECT_EQ(r.substeps, 1);
+      const Quat turn(Eigen::AngleAxis<Real>(omega * h, axis));
+      for (std::size_t i = 0; i < nodes.size(); ++i) {
+        EXPECT_LT(nodes[i].q.angularDistance(turn * before[i].q), 1e-9) << i;
+        EXPECT_LT((nodes[i].x - before[i].x).norm(), 1e-12) << i;
+        EXPECT_NEAR(nodes[i].w.x(), omega, 1e-6 * omega) << i;
+      }
+    } else {
+      EXPECT_GT(r.substeps, 1);
+    }
+  }
+}
+
 TEST(Determinism, SameInputsGiveSameStateHash) {
   auto run = [] {
     World world(WorldDef{});

@@ -130,7 +130,8 @@ TEST(Knot, TightensTo10NAndStaysTheSameKnotWithThePapersParameters) {
 
 // The relaxed knot's ends dragged apart at 0.5 m/s: the strands sweep 0.5 mm, four radii, per
 // step through the knot. Measured: still the left trefoil, no NaN; the deepest self-penetration
-// is 1.02e-4 m (0.82 r), for 2 steps while the strands sweep, and 2.5e-6 m (2% of r) once held.
+// is 3.7e-6 m (3% of r), 1.2e-6 m once held. Before steps were redone for contacts found deep
+// at their end that no row held (World::checkNewContacts), 1.02e-4 m (0.82 r) for 2 steps.
 TEST(Knot, FastPullOfTheKnotStaysStable) {
   const Scene scene = test::loadOk("assets/scenes/knot-fast-pull.yaml");
   ASSERT_EQ(scene.threads.size(), 1u);
@@ -148,7 +149,7 @@ TEST(Knot, FastPullOfTheKnotStaysStable) {
   ASSERT_EQ(world.threads().size(), 1u) << "the thread broke";
   std::printf("fast pull: self-penetration at most %.2e m, %.2e m once held\n", penetration, held);
   EXPECT_TRUE(knotOf(world.threads()[0]).sameKnot(before));
-  EXPECT_LT(penetration, radius);
+  EXPECT_LT(penetration, 0.1 * radius);
   EXPECT_LT(held, 0.1 * radius);
 }
 

@@ -17,15 +17,16 @@ namespace {
 
 // Measured (120 segments, the x86-64-v3 build, the targets sampled at the start of each step as
 // the CLI run that recorded the shipped session does; the shipped config's thread friction 0.3
-// and sprung eyelets): one left-handed throw is read from 8.6 s on, missed for up to 5 readings
-// as the wraps slide (9.1 to 9.3 s), held from 9.35 to 11.9 s, winding up to 1.86 turns; then
-// missed now and then (11.95 to 13.15 s) while the wraps lie round the closed jaws. From 13.2 s,
-// as the jaws turn out of them, it is read at every reading and settles to a half knot of 1.32
-// turns. No rupture and no solver trouble. The strands overlap at most 4.4 um (0.04 r, within
-// the contacts' allowance of 0.1 r); the thread sinks at most 115 um (0.92 r) into a shape, for
-// two steps at 5.85 s (an open engine problem, README "Exercises"). The bounds are the measured
-// numbers with room for rounding, not for a different knot. About a minute (Release, one core).
-constexpr double kHeldFrom = 9.35, kHeldTo = 11.90, kJawsOut = 13.20;  // [s]
+// and sprung eyelets): one left-handed throw is read from 8.6 s on, missed for 3 readings as the
+// wraps slide (9.15 to 9.25 s), held from 9.3 to 11.9 s, winding up to 1.87 turns; then missed
+// now and then (11.95 to 13.2 s) while the wraps lie round the closed jaws. From 13.25 s, as the
+// jaws turn out of them, it is read at every reading and settles to a half knot of 1.32 turns.
+// No rupture and no solver trouble. The strands overlap at most 3.7 um (0.03 r) and the thread
+// sinks at most 13.4 um (0.11 r) into a shape: a step that ends with a contact deeper than the
+// allowance of 0.1 r is redone in halves, also one its rows did not hold (World::
+// checkNewContacts; before it, 115 um). The bounds are the measured numbers with room for
+// rounding, not for a different knot. About a minute (Release, one core).
+constexpr double kHeldFrom = 9.30, kHeldTo = 11.90, kJawsOut = 13.25;  // [s]
 
 TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml", {"thread.segments=120"});
@@ -77,13 +78,13 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
               maxThreadPenetration * 1e6, maxShapePenetration * 1e6, readings, leftThrows, maxTurns,
               ex->outcome().throws.empty() ? 0.0 : ex->outcome().throws[0].turns);
   EXPECT_LT(maxThreadPenetration, 0.1 * radius);
-  EXPECT_LT(maxShapePenetration, 1.25 * radius);
+  EXPECT_LT(maxShapePenetration, 0.15 * radius);
   // While the wraps stack every reading (each 50 ms) is the one throw, winding up.
-  EXPECT_EQ(readings, 52);
+  EXPECT_EQ(readings, 53);
   EXPECT_EQ(leftThrows, readings);
   EXPECT_GT(maxTurns, 1.85);
-  // With the jaws out of the wraps, every reading (13.2 to 15.2 s) is the throw.
-  EXPECT_EQ(settledReadings, 41);
+  // With the jaws out of the wraps, every reading (13.25 to 15.2 s) is the throw.
+  EXPECT_EQ(settledReadings, 40);
   EXPECT_EQ(settledThrows, settledReadings);
   // Settled: a half knot, through the eyelets, not yet tight.
   const ExerciseOutcome o = ex->outcome();
