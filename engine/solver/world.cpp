@@ -192,15 +192,31 @@ void World::forgetPartedCutEnds() {
 }
 
 void World::dropHeldContacts() {
-  // Between the closed jaws, inside their length: the region the attachment holds.
-  auto held = [this](const Contact& c) {
-    if (c.threadThread() || shapeOwner_[c.shape] < 0) return false;
-    const InstrumentState& s = instruments_.at(shapeOwner_[c.shape]);
-    if (!s.grasp.active() || s.grasp.thread != c.a.thread) return false;
-    const Vec3 local = s.pose.orientation.conjugate() * (c.pointA - s.pose.tip);
+  // Between the closed jaws, inside their length: the region the attachment holds, on the
+  // stretch of thread that runs through it from the grasped point. Thread that comes back into
+  // the region (a wrap round the closed jaws crossing the groove between them) is not held there
+  // and collides with the jaws.
+  auto inJaws = [](const InstrumentState& s, const Vec3& p) {
+    const Vec3 local = s.pose.orientation.conjugate() * (p - s.pose.tip);
     const InstrumentGeometry& g = s.def.geometry;
     return local.x() > -g.jawLength - g.jawRadius && local.x() < g.jawRadius && std::abs(local.z()) < g.jawRadius &&
            std::abs(local.y()) < g.jawRadius;
+  };
+  std::map<int, std::pair<int, int>> heldSegments;  // instrument id -> first and last segment
+  for (const auto& [id, s] : instruments_) {
+    if (!s.grasp.active()) continue;
+    const auto& nodes = threads_[s.grasp.thread].nodes();
+    int first = s.grasp.segment, last = s.grasp.segment;
+    while (first > 0 && inJaws(s, nodes[first].x)) --first;
+    while (last + 2 < static_cast<int>(nodes.size()) && inJaws(s, nodes[last + 1].x)) ++last;
+    heldSegments[id] = {first, last};
+  }
+  auto held = [&](const Contact& c) {
+    if (c.threadThread() || shapeOwner_[c.shape] < 0) return false;
+    const InstrumentState& s = instruments_.at(shapeOwner_[c.shape]);
+    if (!s.grasp.active() || s.grasp.thread != c.a.thread) return false;
+    const auto [first, last] = heldSegments.at(shapeOwner_[c.shape]);
+    return c.a.segment >= first && c.a.segment <= last && inJaws(s, c.pointA);
   };
   contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(), held), contacts_.end());
   // The two ends a cut made (forgetPartedCutEnds) do not collide with each other.

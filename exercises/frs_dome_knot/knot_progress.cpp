@@ -120,7 +120,8 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
   }
 
   // Tight: the accepted knot drawn together; seated or in the air is judged when it tightens.
-  const bool tight = !knot_.throws.empty() && knot_.tightness > 0 && knot_.tightness <= rules_.maxTightness;
+  const double limit = tight_ ? rules_.looseTightness : rules_.maxTightness;
+  const bool tight = !knot_.throws.empty() && knot_.tightness > 0 && knot_.tightness <= limit;
   if (tight && !tight_) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "tightness %.1f, %.2f mm from the ring", knot_.tightness, knot_.ringDistance * 1e3);

@@ -42,6 +42,10 @@ struct KnotRules {
   // measure 11.1, the same drawn loose (0.25 mm wrap radius, 2 mm between throws) 28.1
   // (tests/exercises/frs_dome_knot/knot_progress_test.cpp); 16 is between them.
   double maxTightness = 16;
+  // A tight knot reads loose again only beyond this: a closed throw pulled on reads 15.3 to 17.5
+  // as its strands settle (the air-knot probes, README "Exercises"), which must not tighten it
+  // again and again; the loose knot above reads 28.1.
+  double looseTightness = 20;
   // A loop counts once it has been read this long on end [s]: while a throw forms, its wraps read
   // as a loop whenever a reading misses the throw (up to 0.5 s on end in an earlier first throw).
   double loopHoldTime = 1.0;

@@ -113,6 +113,53 @@ TEST(Grasp, TheThreadLeavesTurningJawsInTheirPlane) {
   EXPECT_LT(offPlane, 0.01 * jawRadius);
 }
 
+// A thread grasped at its start (jaws along y across it at the origin) that comes back across
+// the same closed jaws 3 mm along them, 0.7 mm up: inside the upper jaw, in the region the grasp
+// holds but not on the stretch held. Its contacts with the jaws count (World::dropHeldContacts),
+// so it is pushed out; when every contact in that region was dropped as held, a wrap round the
+// closed jaws crossing the groove between them sank into them freely (1.05 mm into a jaw in a
+// tightening knot).
+TEST(Grasp, ThreadComingBackAcrossTheHoldingJawsCollidesWithThem) {
+  World world(test::weightlessWorld());
+  ThreadDef d;
+  d.material = test::vicryl30();
+  d.centerline = {Vec3(-0.01, 0, 0), Vec3(0.006, 0, 0), Vec3(0.006, 0.003, 7e-4), Vec3(-0.01, 0.003, 7e-4)};
+  d.length = 0.035;
+  d.segments = 70;
+  d.shapeRelaxTime = 10;  // stress-free in this shape for the test's 0.1 s
+  const int driver = threadUnderClosingJaws(world, d);
+  const InstrumentGeometry& geometry = world.instrument(driver).def.geometry;
+  // Contacts of the stretch coming back with the jaws, between them (|x|, |z| < jawRadius), in
+  // the steps after the grasp.
+  int between = 0;
+  while (world.time() < 0.1) {
+    const StepReport r = world.step();
+    ASSERT_EQ(r.nanCount, 0);
+    ASSERT_FALSE(r.solverFailed);
+    if (!world.instrument(driver).grasp.active()) continue;
+    for (const Contact& c : world.contacts())
+      between += !c.threadThread() && world.shapeOwner(c.shape) == driver && c.a.segment >= 40 &&
+                 std::abs(c.pointA.x()) < geometry.jawRadius && std::abs(c.pointA.z()) < geometry.jawRadius;
+  }
+  const Grasp g = world.instrument(driver).grasp;
+  ASSERT_TRUE(g.active());
+  EXPECT_LT(g.segment, 30);  // the first stretch, not the one coming back
+  EXPECT_GT(between, 0);
+  // The closed jaws' axes: x = 0, z = +-jawRadius, y within the jaws (tip at y = 5 mm).
+  const Real r = 0.5 * d.material.collisionDiameter;
+  const Thread& t = world.threads()[0];
+  Real nearest = 1;
+  for (int i = 40; i < t.nodeCount(); ++i) {
+    const Vec3& x = t.nodes()[i].x;
+    if (std::abs(x.y()) > 0.5 * geometry.jawLength - geometry.jawRadius) continue;
+    for (const Real axis : {geometry.jawRadius, -geometry.jawRadius})
+      nearest = std::min(nearest, std::hypot(x.x(), x.z() - axis) - geometry.jawRadius - r);
+  }
+  std::printf("thread back across the holding jaws: %d contacts between them; its nearest node %.2e m from their "
+              "surface\n", between, nearest);
+  EXPECT_GT(nearest, -0.1 * r);
+}
+
 // A thread clamped at one end, grasped at the other and pulled straight away at 0.5 m/s: it
 // breaks at rupture (compliant, so that the tension is E A times the strain: a rigid thread
 // between a clamp and a kinematic jaw has no finite answer), and the grasp either follows the free piece it holds or, if the grasped

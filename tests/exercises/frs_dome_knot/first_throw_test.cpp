@@ -8,9 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "exercises/frs_dome_knot/exercise.h"
-#include "exercises/trajectory.h"
-#include "tests/exercises/test_support.h"
+#include "tests/exercises/frs_dome_knot/scripted_session.h"
 
 namespace exercises {
 namespace {
@@ -29,44 +27,26 @@ namespace {
 constexpr double kHeldFrom = 9.30, kHeldTo = 11.90, kJawsOut = 13.25;  // [s]
 
 TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
-  const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml", {"thread.segments=120"});
-  ASSERT_TRUE(load.config) << test::allErrors(load.errors);
-  std::string error;
-  std::unique_ptr<FrsDomeKnotExercise> ex = FrsDomeKnotExercise::create(*load.config, error);
-  ASSERT_TRUE(ex) << error;
-  const TrajectoryLoad script = loadTrajectory("assets/trajectories/frs-dome-knot-first-throw.yaml");
-  ASSERT_TRUE(script.trajectory) << test::allErrors(script.errors);
-
-  const double h = load.config->timeStep, radius = 0.5 * load.config->material.collisionDiameter;
-  const int steps = static_cast<int>(std::lround((script.trajectory->endTime() + 0.5) / h));
-  InstrumentTargets targets = ex->restingTargets();
-  double maxTurns = 0, maxThreadPenetration = 0, maxShapePenetration = 0;
-  int readings = 0, leftThrows = 0, observations = 0, settledReadings = 0, settledThrows = 0;
-  bool trouble = false;
-  for (int k = 1; k <= steps; ++k) {
-    script.trajectory->sample(ex->world().time(), targets);  // as the CLI run that recorded it
-    const engine::StepReport r = ex->step(targets);
-    trouble |= r.diverged || r.solverFailed || r.nanCount > 0;
-    maxThreadPenetration = std::max(maxThreadPenetration, static_cast<double>(r.maxThreadPenetration));
-    maxShapePenetration = std::max(maxShapePenetration, static_cast<double>(r.maxShapePenetration));
-    if (ex->observations() == observations) continue;
-    observations = ex->observations();
-    const double t = ex->world().time();
-    const engine::SurgicalKnotReport& knot = ex->progress().lastReading();
-    const bool leftThrow = knot.throws.size() == 1 && knot.throws[0].handedness == engine::Handedness::Left;
-    if (t >= kJawsOut - 1e-9) {
-      ++settledReadings;
-      settledThrows += leftThrow ? 1 : 0;
-    }
-    if (t < kHeldFrom - 1e-9 || t > kHeldTo + 1e-9) continue;
-    ++readings;
-    if (leftThrow) {
-      ++leftThrows;
-      maxTurns = std::max(maxTurns, static_cast<double>(knot.throws[0].turns));
-    }
-  }
-  ex->finish();
-  EXPECT_FALSE(trouble);
+  double maxTurns = 0;
+  int readings = 0, leftThrows = 0, settledReadings = 0, settledThrows = 0;
+  test::ScriptedSession session;
+  test::playScript("assets/trajectories/frs-dome-knot-first-throw.yaml", session,
+                   [&](double t, const engine::SurgicalKnotReport& knot) {
+                     const bool leftThrow = knot.throws.size() == 1 && knot.throws[0].handedness == engine::Handedness::Left;
+                     if (t >= kJawsOut - 1e-9) {
+                       ++settledReadings;
+                       settledThrows += leftThrow ? 1 : 0;
+                     }
+                     if (t < kHeldFrom - 1e-9 || t > kHeldTo + 1e-9) return;
+                     ++readings;
+                     if (leftThrow) {
+                       ++leftThrows;
+                       maxTurns = std::max(maxTurns, static_cast<double>(knot.throws[0].turns));
+                     }
+                   });
+  ASSERT_TRUE(session.exercise);
+  FrsDomeKnotExercise* ex = session.exercise.get();
+  EXPECT_FALSE(session.trouble);
   EXPECT_EQ(ex->progress().ruptures(), 0);
   // One grasp each: the left driver's of the tail, the right driver's of the needle.
   const Metrics m = ex->metrics();
@@ -75,10 +55,10 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   EXPECT_EQ(m.drops[static_cast<int>(Instrument::LeftDriver)] + m.drops[static_cast<int>(Instrument::RightDriver)], 0);
   std::printf("first throw: overlaps %.1f um between strands, %.1f um into a shape; %d readings, %d the throw, "
               "up to %.3f turns; settled %.4f turns\n",
-              maxThreadPenetration * 1e6, maxShapePenetration * 1e6, readings, leftThrows, maxTurns,
+              session.maxThreadPenetration * 1e6, session.maxShapePenetration * 1e6, readings, leftThrows, maxTurns,
               ex->outcome().throws.empty() ? 0.0 : ex->outcome().throws[0].turns);
-  EXPECT_LT(maxThreadPenetration, 0.1 * radius);
-  EXPECT_LT(maxShapePenetration, 0.15 * radius);
+  EXPECT_LT(session.maxThreadPenetration, 0.1 * session.radius);
+  EXPECT_LT(session.maxShapePenetration, 0.15 * session.radius);
   // While the wraps stack every reading (each 50 ms) is the one throw, winding up.
   EXPECT_EQ(readings, 53);
   EXPECT_EQ(leftThrows, readings);

@@ -196,6 +196,35 @@ TEST(KnotProgress, KnotTightenedAwayFromTheRingIsAnAirKnot) {
   EXPECT_EQ(p.phase(), KnotPhase::Tied);
 }
 
+// A tightened knot whose readings hover about the limit (16) tightens once; it is loose again
+// only beyond KnotRules::looseTightness (20), and tightens again below 16.
+TEST(KnotProgress, TightnessHoveringAtTheLimitTightensOnce) {
+  const KnotScene s = setup(tightKnot(kSurgeons));
+  KnotProgress p;
+  KnotObservation o = observe(s, 1.0);
+  std::vector<KnotEvent> all = hold(p, o, 1.0, 2.0);
+  ASSERT_TRUE(p.tight());
+  double t = 2.0;
+  for (const double tightness : {15.8, 16.4, 15.9, 17.5, 19.9, 15.3}) {
+    o.knot.tightness = tightness;
+    for (const KnotEvent& e : hold(p, o, t + kPeriod, t + 0.5)) all.push_back(e);
+    t += 0.5;
+    EXPECT_TRUE(p.tight()) << tightness;
+  }
+  EXPECT_EQ(count(all, KnotEventKind::Tightened), 1);
+  EXPECT_EQ(count(all, KnotEventKind::Seated), 1);
+  o.knot.tightness = 20.1;
+  hold(p, o, t + kPeriod, t + 0.5);
+  EXPECT_FALSE(p.tight());
+  EXPECT_EQ(p.phase(), KnotPhase::Throwing);
+  o.knot.tightness = 16.5;
+  hold(p, o, t + 0.55, t + 1.0);
+  EXPECT_FALSE(p.tight());
+  o.knot.tightness = 15.0;
+  EXPECT_EQ(count(hold(p, o, t + 1.05, t + 1.5), KnotEventKind::Tightened), 1);
+  EXPECT_TRUE(p.tight());
+}
+
 // A curl that stays is a loop once it has been read for a second (KnotRules::loopHoldTime).
 TEST(KnotProgress, CurlInATailIsAnAccidentalLoop) {
   engine::SurgicalKnotDef d = tightKnot(kSurgeons);

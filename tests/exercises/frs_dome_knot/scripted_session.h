@@ -1,0 +1,55 @@
+#pragma once
+// Shared by the tests that play a shipped trajectory through the FRS dome exercise: the shipped
+// config at 120 segments, the targets sampled at the start of each step as the CLI run does, to
+// the script's end plus 0.5 s.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "exercises/frs_dome_knot/exercise.h"
+#include "exercises/trajectory.h"
+#include "tests/exercises/test_support.h"
+
+namespace exercises::test {
+
+struct ScriptedSession {
+  std::unique_ptr<FrsDomeKnotExercise> exercise;
+  double radius = 0;  ///< the thread's collision radius [m]
+  bool trouble = false;  ///< a diverged step, a solver failure or NaN
+  double maxThreadPenetration = 0, maxShapePenetration = 0;  ///< [m]
+};
+
+// Plays `script` to its end plus 0.5 s and finishes the session; `onReading(t, knot)` sees
+// every knot reading as it is taken.
+inline void playScript(const std::string& script, ScriptedSession& s,
+                       const std::function<void(double, const engine::SurgicalKnotReport&)>& onReading = {}) {
+  const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml", {"thread.segments=120"});
+  ASSERT_TRUE(load.config) << allErrors(load.errors);
+  std::string error;
+  s.exercise = FrsDomeKnotExercise::create(*load.config, error);
+  ASSERT_TRUE(s.exercise) << error;
+  const TrajectoryLoad trajectory = loadTrajectory(script);
+  ASSERT_TRUE(trajectory.trajectory) << allErrors(trajectory.errors);
+  FrsDomeKnotExercise& ex = *s.exercise;
+  s.radius = 0.5 * load.config->material.collisionDiameter;
+  const int steps = static_cast<int>(std::lround((trajectory.trajectory->endTime() + 0.5) / load.config->timeStep));
+  InstrumentTargets targets = ex.restingTargets();
+  int observations = 0;
+  for (int k = 1; k <= steps; ++k) {
+    trajectory.trajectory->sample(ex.world().time(), targets);
+    const engine::StepReport r = ex.step(targets);
+    s.trouble |= r.diverged || r.solverFailed || r.nanCount > 0;
+    s.maxThreadPenetration = std::max(s.maxThreadPenetration, static_cast<double>(r.maxThreadPenetration));
+    s.maxShapePenetration = std::max(s.maxShapePenetration, static_cast<double>(r.maxShapePenetration));
+    if (ex.observations() == observations) continue;
+    observations = ex.observations();
+    if (onReading) onReading(ex.world().time(), ex.progress().lastReading());
+  }
+  ex.finish();
+}
+
+}  // namespace exercises::test
