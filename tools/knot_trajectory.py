@@ -16,10 +16,11 @@ settled wraps lie round the jaws and the strand together, which is why a plain p
 tighten them (README, "Exercises", tightening). So the throw ends with the driver turning about
 its tip until its jaws point along -x, out of the wraps, which leave a half knot.
 
-The air knot goes on from there: the right driver tensions the long strand across to the left
-(2 s), then both pull slowly and crossed (4.5 s), the tail to +x and the strand to -x, which
-closes the throw above the right eyelet, 10 mm from the ring: tight, but in the air. Faster or
-longer pulls let the last wrap slip and the legs part (README, "Exercises").
+The air knot goes on from there: both drivers pull the legs apart slowly and crossed (4.5 s),
+the tail to +x and the strand to -x, to close the throw above the right eyelet, away from the
+ring. Not working yet: the tail's last wrap stays round the left jaws and the pull drags the
+throw apart (README, "Exercises", tightening); it closed to an air knot only while the jaws'
+contacts with a wrap crossing the groove between them were dropped as held.
 
 The knot recogniser reads the throw from the thread as it forms; it needs the thread at 120
 segments (`--set thread.segments=120`). What it does and does not do yet: README, "Exercises".
@@ -144,13 +145,10 @@ def first_throw():
 
 def air_knot():
     left, right, scissors = first_throw()
-    # 6. the long strand tensioned across the knot to the left
-    right.move(2.0, pos=(-0.045, 0.007, 0.115))
-    left.hold(right.t)
-    # 7. the slow crossed pull: the tail to +x, the strand to -x
-    left.move(4.5, pos=(0.0285, -0.009, 0.098))
-    right.move(4.5, pos=(-0.054, 0.007, 0.115))
-    # 8. held, the knot closed above the right eyelet
+    # 6. the slow crossed pull: the tail to +x, the strand to -x
+    left.move(4.5, pos=(0.0305, -0.009, 0.098))
+    right.move(4.5, pos=(-0.056, 0.007, 0.115))
+    # 7. held
     end = left.t + 2.0
     for tr in (left, right, scissors):
         tr.hold(end)
