@@ -147,8 +147,9 @@ class World {
   // Collision shapes: the static ones, then the instruments' capsules at their poses (id order),
   // moving to `next` in h (h = 0 or no entry: at rest).
   void buildCollisionShapes(const std::map<int, InstrumentPose>& next, Real h);
-  // Drops the contacts of a grasped thread inside the jaws that hold it (the attachment holds it
-  // there), and those between the two ends of a cut until they part.
+  // Drops the contacts of a grasped thread inside the jaws that hold it, on the stretch that runs
+  // through them from the grasped point (the attachment holds it there), and those between the
+  // two ends of a cut until they part.
   void dropHeldContacts();
   // Forgets the cuts whose two ends have parted (their contacts count again); at the start of a
   // (sub)step only, so that a step redone in halves starts from the same cuts.
@@ -167,7 +168,7 @@ class World {
   // The contacts' gaps at the end of the step, along their normals: adds them to the report's
   // penetrations and flags the step when one went deeper than allowed.
   void checkEndGaps(const WorldDef& def, StepReport& report) const;
-  // Contacts at the end positions that the step's rows did not hold: one that ends deeper than
+  // The contacts at the end positions, those no row held among them: one that ends deeper than
   // the allowance and than the step began marks the step for halves.
   void checkNewContacts(const WorldDef& def, Real startThread, Real startShape, StepReport& report);
 
