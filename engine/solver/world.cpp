@@ -873,10 +873,8 @@ void World::checkEndGaps(const WorldDef& def, StepReport& report) const {
 void World::checkNewContacts(const WorldDef& def, Real startThread, Real startShape, StepReport& report) {
   // The rows hold the contacts found at the start and in the free motion's reach; another
   // contact's push (a strand squeezed between a jaw and the strand it wraps) can drive a stretch
-  // of thread into a surface no row held, within the step: found here at the end positions.
-  const int K = static_cast<int>(threads_.size());
-  motion_.resize(K);
-  for (int k = 0; k < K; ++k) motion_[k].assign(threads_[k].nodeCount(), Vec3::Zero());
+  // of thread into a surface no row held, within the step: found here at the end positions. With
+  // no sweep the motion plays no part (ContactDetector::detect caps every use of it by the sweep).
   std::swap(contacts_, endContacts_);
   detector_.detect(threads_, motion_, collisionShapes_, def.contact, def.timeStep, 0, contacts_);
   dropHeldContacts();
