@@ -21,6 +21,7 @@ struct StepReport {
   Real maxThreadPenetration = 0;  ///< deepest overlap of two thread surfaces, start or end [m]
   Real maxShapePenetration = 0;   ///< deepest overlap of a thread with a shape, start or end [m]
   bool contactOverrun = false;    ///< a contact ended deeper than allowed (the step is redone)
+  int pinched = 0;                ///< instrument and needle contacts let through: no room for the thread against a shape
   Real maxGraspError = 0;  ///< largest distance of a grasped thread point from its jaw point, end of step [m]
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "engine/collision/closest_point.h"
@@ -140,6 +141,7 @@ int World::addInstrument(const InstrumentDef& def) {
   const int id = nextInstrument_++;
   instruments_.emplace(id, s);
   buildCollisionShapes({}, 0);
+  passing_.clear();  // keyed by collision shape index
   return id;
 }
 
@@ -154,6 +156,7 @@ void World::removeInstrument(int id) {
     }
   instruments_.erase(id);
   buildCollisionShapes({}, 0);
+  passing_.clear();
 }
 
 void World::setInstrumentTarget(int id, const InstrumentPose& target) { instruments_.at(id).target = target; }
@@ -174,6 +177,75 @@ void World::buildCollisionShapes(const std::map<int, InstrumentPose>& next, Real
     shapeOwner_.insert(shapeOwner_.end(), parts.size(), -1);
     shapeNeedle_.insert(shapeNeedle_.end(), parts.size(), id);
   }
+}
+
+int World::dropPinchedContacts(Real h) {
+  // A kinematic body cannot be stopped: one that presses the thread against another surface with
+  // no room left between them (a jaw lowered onto thread lying on the dome) asks of the thread two
+  // contacts no motion keeps, and the solve answered them with impulses no thread carries (62 N
+  // two steps after touching, and the thread broke: tests/engine/rigid/pinch_test.cpp). The thread
+  // stays on the surface that ranks first (static and mounted shapes, then needles, then
+  // instruments in id order) and the other passes through it there, as a real jaw squeezes into
+  // silicone: its contacts go where they press the thread on that surface, and they stay gone
+  // until the two are clear of each other (once past the centreline they would push the thread
+  // on through the surface).
+  const auto rank = [this](int shape) {
+    return shapeOwner_[shape] >= 0 ? 2 + shapeOwner_[shape] : shapeNeedle_[shape] >= 0 ? 1 : 0;
+  };
+  const auto key = [](const Contact& c) { return std::tuple<int, int, int>(c.a.thread, c.shape, c.a.segment); };
+  for (auto it = passing_.begin(); it != passing_.end();) {
+    const bool overlapping = std::any_of(contacts_.begin(), contacts_.end(),
+                                         [&](const Contact& c) { return !c.threadThread() && key(c) == *it && c.gap < 0; });
+    it = overlapping ? std::next(it) : passing_.erase(it);
+  }
+  // How far a moving surface closes on the thread at a contact in the step.
+  const auto closing = [&](const Contact& c) {
+    return h * std::max<Real>(0, collisionShapes_[c.shape].velocityAt(c.pointB).dot(c.normal));
+  };
+  // The gap to the higher-ranked surfaces at a yielding contact's thread point, less what they
+  // and the yielding surface close in the step; `facing`: only the surfaces that face it (from
+  // the others the thread squeezes out sideways).
+  const auto room = [&](const Contact& yielding, bool facing) {
+    const Real r = 0.5 * threads_[yielding.a.thread].material().collisionDiameter;
+    Real least = std::numeric_limits<Real>::infinity();
+    for (const Contact& c : contacts_) {
+      if (c.threadThread() || c.a.thread != yielding.a.thread || rank(c.shape) >= rank(yielding.shape)) continue;
+      const Shape& other = collisionShapes_[c.shape];
+      const SurfacePoint sp =
+          c.triangle < 0 ? other.closest(yielding.pointA) : other.closestOnTriangle(c.triangle, yielding.pointA);
+      if (facing && sp.normal.dot(yielding.normal) > -std::sqrt(0.5)) continue;
+      const Real otherClosing = h * std::max<Real>(0, other.velocityAt(sp.point).dot(sp.normal));
+      least = std::min(least, sp.distance - r - def_.contact.tolerance - otherClosing);
+    }
+    return least - closing(yielding);
+  };
+  const auto allowance = [&](const Contact& c) {
+    return kAllowedPenetration * 0.5 * threads_[c.a.thread].material().collisionDiameter;
+  };
+  // A pinch: no room between the two surfaces for the thread. Round it the yielding surface has
+  // sunk into the thread too, and its contacts there push the thread apart along itself, which
+  // it cannot stretch to: those that overlap, or will in the step, where the thread lies on the
+  // other surface go too.
+  std::vector<std::size_t> seeds;
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    const Contact& c = contacts_[i];
+    if (c.threadThread() || rank(c.shape) == 0) continue;
+    if (passing_.count(key(c)) || c.gap + room(c, true) < -allowance(c)) seeds.push_back(i);
+  }
+  for (std::size_t i : seeds) {
+    const Contact& p = contacts_[i];
+    passing_.insert(key(p));
+    const Real reach = collisionShapes_[p.shape].radius + threads_[p.a.thread].material().collisionDiameter;
+    for (const Contact& c : contacts_)
+      if (c.shape == p.shape && c.a.thread == p.a.thread && c.gap < closing(c) && (c.pointA - p.pointA).norm() < reach &&
+          room(c, false) < allowance(c))
+        passing_.insert(key(c));
+  }
+  const std::size_t before = contacts_.size();
+  contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
+                                 [&](const Contact& c) { return !c.threadThread() && passing_.count(key(c)); }),
+                  contacts_.end());
+  return static_cast<int>(before - contacts_.size());
 }
 
 void World::forgetPartedCutEnds() {
@@ -521,7 +593,7 @@ StepReport World::step() {
 }
 
 World::Snapshot World::snapshot() const {
-  Snapshot s{{}, {}, warmStart_, instruments_, needles_, mounts_, {}, time_, breakEvents_.size(),
+  Snapshot s{{}, {}, warmStart_, instruments_, needles_, mounts_, {}, passing_, time_, breakEvents_.size(),
              instrumentEvents_.size(), needleEvents_.size()};
   for (const MountedShape& m : mounts_) s.mountPositions.push_back(shapes_[m.shape].pose.position);
   for (const Thread& t : threads_) {
@@ -538,6 +610,7 @@ void World::restore(const Snapshot& s) {
     for (std::size_t i = 0; i < s.tensions[k].size(); ++i) threads_[k].segments()[i].tension = s.tensions[k][i];
   }
   warmStart_ = s.warmStart;
+  passing_ = s.passing;
   instruments_ = s.instruments;
   time_ = s.time;
   breakEvents_.resize(s.events);
@@ -621,6 +694,7 @@ StepReport World::merge(const StepReport& a, const StepReport& b) {
   r.contactOverrun = a.contactOverrun || b.contactOverrun;
   r.substeps = a.substeps + b.substeps;
   r.maxGraspError = std::max(a.maxGraspError, b.maxGraspError);
+  r.pinched = std::max(a.pinched, b.pinched);
   return r;
 }
 
@@ -664,6 +738,7 @@ StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   detector_.detect(threads_, motion_, collisionShapes_, def.contact, def.timeStep, 2 * longest, contacts_);
   dropHeldContacts();
   dropSwageContacts();
+  report.pinched = dropPinchedContacts(def.timeStep);
   contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
                                  [this](const Contact& c) {
                                    return !prepared_[c.a.thread] || (c.threadThread() && !prepared_[c.b.thread]);
@@ -879,6 +954,7 @@ void World::checkNewContacts(const WorldDef& def, Real startThread, Real startSh
   detector_.detect(threads_, motion_, collisionShapes_, def.contact, def.timeStep, 0, contacts_);
   dropHeldContacts();
   dropSwageContacts();
+  dropPinchedContacts(def.timeStep);
   std::swap(contacts_, endContacts_);
   for (const Contact& c : endContacts_) {
     const Real penetration = std::max<Real>(0, -(c.gap + def.contact.tolerance));

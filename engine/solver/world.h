@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "engine/collision/contact.h"
@@ -102,6 +104,7 @@ class World {
     std::map<int, NeedleState> needles;
     std::vector<MountedShape> mounts;
     std::vector<Vec3> mountPositions;
+    std::set<std::tuple<int, int, int>> passing;
     Real time = 0;
     std::size_t events = 0;
     std::size_t instrumentEvents = 0;
@@ -151,6 +154,11 @@ class World {
   // through them from the grasped point (the attachment holds it there), and those between the
   // two ends of a cut until they part.
   void dropHeldContacts();
+  // Drops the contacts of a moving body that presses the thread against a higher-ranked surface
+  // with no room between them, and of those passing through the thread since (see world.cpp);
+  // returns how many.
+  int dropPinchedContacts(Real h);
+  std::set<std::tuple<int, int, int>> passing_;  // (thread, collision shape, segment) passing through
   // Forgets the cuts whose two ends have parted (their contacts count again); at the start of a
   // (sub)step only, so that a step redone in halves starts from the same cuts.
   void forgetPartedCutEnds();

@@ -40,6 +40,7 @@ int World::addNeedle(const NeedleDef& def, int thread, ThreadEnd end) {
   const int id = nextNeedle_++;
   needles_.emplace(id, n);
   buildCollisionShapes({}, 0);
+  passing_.clear();  // keyed by collision shape index
   return id;
 }
 

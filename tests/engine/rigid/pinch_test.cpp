@@ -1,0 +1,144 @@
+// Pinches: a kinematic jaw pressing the thread against a static surface with no room between
+// them. The jaw cannot be stopped, so the thread stays on the surface and the jaw passes through
+// it there (World::dropPinchedContacts). Before, the solve answered the two contacts no motion
+// keeps with impulses no thread carries: 62 N two steps after the jaw touched, and the thread
+// broke (17.4 N).
+#include <gtest/gtest.h>
+
+#include "tests/engine/rigid/instrument_fixtures.h"
+
+namespace engine {
+namespace {
+
+// A 3 cm thread (48 segments, the 0.625 mm of a knot's resolution) lying along x on a plane
+// (mu 0.3) under gravity, and a driver whose jaws lie across it along y, their middle axis
+// 1 mm above its top, opened by `jaw`; the driver moves at 50 mm/s.
+struct ThreadUnderJaws {
+  World world{[] {
+    WorldDef w;
+    w.solver.dampingStiffness = 1e-3;  // the exercise's
+    return w;
+  }()};
+  ThreadDef thread;
+  InstrumentDef def;
+  int driver = -1;
+  Real r = 0;
+
+  explicit ThreadUnderJaws(Real jaw) {
+    Shape plane;
+    plane.type = ShapeType::Plane;
+    plane.friction = 0.3;
+    world.addShape(plane);
+    thread.material = test::vicryl30();
+    thread.length = 0.03;
+    thread.segments = 48;
+    r = 0.5 * thread.material.collisionDiameter;
+    thread.start = Vec3(-0.015, 0, r);
+    world.createThread(thread);
+    def.maxSpeed = 0.05;
+    def.pose.orientation = test::jawFrame(Vec3::UnitY(), Vec3::UnitZ());
+    def.pose.tip = Vec3(0.001, 0.5 * def.geometry.jawLength, 2 * r + 2 * def.geometry.jawRadius + 1e-3);
+    def.pose.jaw = jaw;
+    driver = world.addInstrument(def);
+  }
+  // The tip height at which the closed jaws' underside is `depth` below the plane.
+  Real tipBelow(Real depth) const { return 2 * def.geometry.jawRadius - depth; }
+  Real weight() const { return thread.material.linearDensity() * thread.length * 9.81; }
+};
+
+struct Extent {
+  Real lowest = 1, highest = -1;
+};
+Extent heights(const Thread& t) {
+  Extent e;
+  for (const ThreadNode& n : t.nodes()) e.lowest = std::min(e.lowest, n.x.z()), e.highest = std::max(e.highest, n.x.z());
+  return e;
+}
+
+// Closed jaws lowered onto the thread until their underside is 1 mm below the plane (a jaw's
+// whole radius: the jaws sink into the dome and the lower jaw's axis passes the thread), held,
+// then raised clear. The thread lies free on the plane: nothing pulls it but friction, which can
+// pull with at most mu times its weight (6.6e-6 N), so no tension beyond that; it stays on the
+// plane within the contacts' allowance, unbroken, where it was.
+TEST(Pinch, ClosedJawsPressedThroughThreadOnAPlaneLeaveItLying) {
+  ThreadUnderJaws scene(0);
+  World& world = scene.world;
+  const Real r = scene.r;
+  InstrumentPose down = scene.def.pose;
+  down.tip.z() = scene.tipBelow(1e-3);
+  world.setInstrumentTarget(scene.driver, down);
+  const std::vector<ThreadNode> start = world.threads()[0].nodes();
+  Real tension = 0;
+  Extent worst{r, r};
+  int pinchedSteps = 0;
+  for (int s = 0; s < 300; ++s) {
+    if (s == 150) world.setInstrumentTarget(scene.driver, scene.def.pose);
+    const StepReport rep = world.step();
+    ASSERT_EQ(rep.nanCount, 0);
+    ASSERT_FALSE(rep.diverged);
+    ASSERT_EQ(rep.breaks, 0) << "at " << world.time() << " s";
+    tension = std::max(tension, rep.maxTension);
+    const Extent e = heights(world.threads()[0]);
+    worst.lowest = std::min(worst.lowest, e.lowest);
+    worst.highest = std::max(worst.highest, e.highest);
+    pinchedSteps += rep.pinched > 0;
+    if (s == 299) {
+      EXPECT_EQ(rep.pinched, 0);  // raised clear
+    }
+  }
+  Real moved = 0;
+  for (std::size_t i = 0; i < start.size(); ++i) moved = std::max(moved, (world.threads()[0].nodes()[i].x - start[i].x).norm());
+  std::printf("pinch: %d steps pinched, max tension %.2e N (mu W %.2e N), heights %.3f..%.3f r, moved %.2e m\n",
+              pinchedSteps, tension, 0.3 * scene.weight(), worst.lowest / r, worst.highest / r, moved);
+  EXPECT_EQ(world.threads().size(), 1u);
+  // Pressed from 0.04 s (the jaws reach the thread) until they are raised past it.
+  EXPECT_GT(pinchedSteps, 100);
+  EXPECT_LT(tension, 0.3 * scene.weight());
+  EXPECT_GT(worst.lowest, r - 0.1 * r);
+  EXPECT_LT(worst.highest, r + 0.1 * r);
+  EXPECT_LT(moved, 0.1 * r);
+}
+
+// The scoop of a re-grasp: jaws opened a little (0.2 rad: the lower jaw slopes 0.1 rad, too little
+// to push the thread aside against friction, mu 0.3) lowered onto thread lying on the plane until
+// their middle axis is level with it, closed and raised 3.2 mm: the lower jaw passes under the
+// thread through the plane, the jaws grasp it and lift it, unbroken; the grasped point follows
+// the jaws within the contacts' allowance. Before, the thread broke in the first step the lower
+// jaw touched it (898 N) and was never grasped.
+TEST(Pinch, OpenJawsScoopThreadOffAPlaneAndGraspIt) {
+  ThreadUnderJaws scene(0.2);
+  World& world = scene.world;
+  const Real r = scene.r;
+  InstrumentPose down = scene.def.pose;
+  down.tip.z() = r;
+  world.setInstrumentTarget(scene.driver, down);
+  for (int s = 0; s < 300; ++s) {
+    if (s == 100) {
+      InstrumentPose closed = down;
+      closed.jaw = 0;
+      world.setInstrumentTarget(scene.driver, closed);
+    }
+    if (s == 150) {
+      InstrumentPose up = scene.def.pose;
+      up.jaw = 0;
+      world.setInstrumentTarget(scene.driver, up);
+    }
+    const StepReport rep = world.step();
+    ASSERT_EQ(rep.nanCount, 0);
+    ASSERT_EQ(rep.breaks, 0) << "at " << world.time() << " s";
+    if (world.instrument(scene.driver).grasp.active()) {
+      EXPECT_LT(rep.maxGraspError, 0.1 * r);
+    }
+  }
+  const InstrumentState& s = world.instrument(scene.driver);
+  ASSERT_TRUE(s.grasp.active());
+  const Vec3 held = test::threadPoint(world.threads()[0], s.grasp.segment, s.grasp.u);
+  std::printf("scoop: grasped segment %d at %.3f, held point %.3f r above the plane, %.2e m from the jaw point\n",
+              s.grasp.segment, s.grasp.u, held.z() / r, (held - test::anchorPoint(s)).norm());
+  // The jaws rose 3.2 mm from where they closed (tip at r, then 3.25 mm): so did the thread.
+  EXPECT_GT(held.z() - r, 3e-3);
+  EXPECT_LT((held - test::anchorPoint(s)).norm(), 0.1 * r);
+}
+
+}  // namespace
+}  // namespace engine
