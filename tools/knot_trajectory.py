@@ -2,6 +2,7 @@
 """The FRS dome knot's first throw, and an air knot, as scripted trajectories (exercises/trajectory.h).
 
     python3 tools/knot_trajectory.py first-throw assets/trajectories/frs-dome-knot-first-throw.yaml
+    python3 tools/knot_trajectory.py tightened-throw assets/trajectories/frs-dome-knot-tightened-throw.yaml
     python3 tools/knot_trajectory.py air-knot assets/trajectories/frs-dome-knot-air-knot.yaml
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
@@ -16,7 +17,18 @@ settled wraps lie round the jaws and the strand together, which is why a plain p
 tighten them (README, "Exercises", tightening). So the throw ends with the driver turning about
 its tip until its jaws point along -x, out of the wraps, which leave a half knot.
 
-The air knot goes on from there: both drivers pull the legs apart slowly and crossed (4.5 s),
+The tightened throw finishes the wound throw the way the wraps allow, at 240 segments. The jaws,
+which hold the tail's end inside the wraps, turn about the tip to point along +x and are drawn
+on through the wraps (the tuck: a double throw), while the right driver leads the strand off.
+Then the end is handed over: the jaws open and back out 14 mm, and the end stays through the
+wraps (the stiff tail springs as it is let go and the double loses a wrap: a half knot). Thread
+runs between the open jaws, so they leave it sideways along +y (lifted or moved along -y they
+drag it, and the tail is pulled back out through the wraps), rise, turn to point down across the
+tail and take it 3.75 mm from its end. Both legs are then pulled apart along x, low over the
+dome, in two 3 s stages; the knot slides down onto the eyelets (34 thread radii, 1.2 mm from
+the ring, 2.5 N at most; tests/exercises/frs_dome_knot/tightened_throw_test.cpp).
+
+The air knot goes on from the first throw: both drivers pull the legs apart slowly and crossed (4.5 s),
 the tail to +x and the strand to -x, to close the throw above the right eyelet, away from the
 ring. Not working yet: at 120 segments the throw draws to 20.9 thread radii (tight is 16),
 then its strands pass through each other under about 1 N (a 1.25 mm segment cannot hold the
@@ -106,7 +118,8 @@ class Track:
                 sys.exit(f"{self.name}: {v:.2f} m/s between {a[0]:.3f} and {b[0]:.3f} s, over {limit} m/s")
 
 
-def first_throw():
+def wound_first_throw():
+    """Steps 1-4 of the first throw: the tail wound round the strand, the jaws still in the wraps."""
     pull = 0.005                 # the thread pulled through the eyelets [m]
     end = -0.075 + pull          # the left end after the pull (the thread starts 15 cm along x)
     strand = (0.0116, 0.0)       # above the right eyelet: the long strand stands up from it
@@ -138,10 +151,58 @@ def first_throw():
         left.move(period / 12, pos=(strand[0] + rho * math.cos(a), strand[1] + rho * math.sin(a), z0 + (z1 - z0) * f),
                   q=jaws_down_holding_thread_along(a - math.pi), stop=(k == n))
     right.hold(left.t)
+    return [left, right, scissors]
+
+
+def first_throw():
+    left, right, scissors = wound_first_throw()
     # 5. the jaws turned about the tip out of the wraps, to point along -x
     left.move(1.5, q=quat((-1, 0, 0), (0, 1, 0), (0, 0, -1)))
     right.hold(left.t)
     scissors.hold(left.t)
+    return [left, right, scissors]
+
+
+def tightened_throw():
+    left, right, scissors = wound_first_throw()
+    # 5. the tuck: the jaws turned about the tip to point along +x, so that they go on through
+    #    the wraps, and drawn on through them with the tail's end while the strand is led off
+    left.move(1.5, q=(1.0, 0.0, 0.0, 0.0))
+    right.hold(left.t)
+    left.move(2.1, pos=(0.0205, -0.009, 0.098))
+    right.move(2.1, pos=(-0.015, 0.007, 0.137))
+    scissors.hold(left.t)
+    # 6. the hand-over: the jaws let the end go and back out 14 mm, leaving the end through the
+    #    wraps (the stiff tail springs and the double throw loses a wrap: a half knot)
+    left.move(0.3, jaw=OPEN)
+    right.hold(left.t)
+    left.move(2.0, pos=(0.0065, -0.009, 0.098))
+    right.hold(left.t)
+    settled = left.t + 0.3
+    for tr in (left, right, scissors):
+        tr.hold(settled)
+    # 7. clear of the thread that runs between the open jaws: sideways off it along +y (lifting or
+    #    moving along -y drags it and pulls the tail out through the wraps), up, a pause, turned
+    #    to point down across the tail, then the tail taken 3.75 mm from its end
+    left.move(1.5, pos=(0.0065, 0.021, 0.098))
+    left.move(0.8, pos=(0.0065, 0.021, 0.113))
+    left.move(1.0)
+    left.move(1.0, q=jaws_down_holding_thread_along(0.922))
+    left.move(1.2, pos=(0.0172, 0.0027, 0.0995))
+    left.move(0.6, pos=(0.0172, 0.0027, 0.0895))
+    left.move(0.2, jaw=CLOSED)
+    left.move(0.2)
+    right.hold(left.t)
+    # 8. the legs pulled apart along x, low over the dome, in two stages: the knot slides down
+    #    onto the eyelets and closes
+    left.move(3.0, pos=(0.040, 0.005, 0.092))
+    right.move(3.0, pos=(-0.045, 0.007, 0.115))
+    left.move(3.0, pos=(0.055, 0.004, 0.092))
+    right.move(3.0, pos=(-0.065, 0.007, 0.100))
+    # 9. held
+    end = max(left.t, right.t) + 1.0
+    for tr in (left, right, scissors):
+        tr.hold(end)
     return [left, right, scissors]
 
 
@@ -157,18 +218,23 @@ def air_knot():
     return [left, right, scissors]
 
 
-TRAJECTORIES = {"first-throw": (first_throw, "first throw"), "air-knot": (air_knot, "first throw tightened in the air")}
+# name: (tracks, what they do, the thread's segments they run at)
+TRAJECTORIES = {
+    "first-throw": (first_throw, "first throw", 120),
+    "air-knot": (air_knot, "first throw tightened in the air", 120),
+    "tightened-throw": (tightened_throw, "first throw handed over and tightened onto the eyelets", 240),
+}
 
 
 def main():
     if len(sys.argv) != 3 or sys.argv[1] not in TRAJECTORIES:
-        sys.exit("usage: knot_trajectory.py first-throw|air-knot OUT.yaml")
-    make, what = TRAJECTORIES[sys.argv[1]]
+        sys.exit("usage: knot_trajectory.py " + "|".join(TRAJECTORIES) + " OUT.yaml")
+    make, what, segments = TRAJECTORIES[sys.argv[1]]
     tracks = make()
     with open(sys.argv[2], "w") as f:
         f.write(f"# The FRS dome knot's {what} through the physics, written by tools/knot_trajectory.py\n"
-                "# (its docstring says how). Run with --set thread.segments=120:\n"
-                "#   suturesim run frs-dome-knot --headless --set thread.segments=120 \\\n"
+                f"# (its docstring says how). Run with --set thread.segments={segments}:\n"
+                f"#   suturesim run frs-dome-knot --headless --set thread.segments={segments} \\\n"
                 f"#     --script {sys.argv[2]}\n"
                 "# Format: exercises/trajectory.h (positions [m], times [s], jaw [rad]: 0 closed, 0.6 open).\n"
                 "keyframes:\n")

@@ -46,13 +46,8 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
                    });
   ASSERT_TRUE(session.exercise);
   FrsDomeKnotExercise* ex = session.exercise.get();
-  EXPECT_FALSE(session.trouble);
-  EXPECT_EQ(ex->progress().ruptures(), 0);
   // One grasp each: the left driver's of the tail, the right driver's of the needle.
-  const Metrics m = ex->metrics();
-  EXPECT_EQ(m.grasps[static_cast<int>(Instrument::LeftDriver)], 1);
-  EXPECT_EQ(m.grasps[static_cast<int>(Instrument::RightDriver)], 1);
-  EXPECT_EQ(m.drops[static_cast<int>(Instrument::LeftDriver)] + m.drops[static_cast<int>(Instrument::RightDriver)], 0);
+  test::expectCleanHandling(session, 1, 1);
   std::printf("first throw: overlaps %.1f um between strands, %.1f um into a shape; %d readings, %d the throw, "
               "up to %.3f turns; settled %.4f turns\n",
               session.maxThreadPenetration * 1e6, session.maxShapePenetration * 1e6, readings, leftThrows, maxTurns,
@@ -69,12 +64,7 @@ TEST(FrsDomeKnotFirstThrow, TheTailWoundRoundTheStrandTiesAHalfKnot) {
   // Settled: a half knot, through the eyelets, not yet tight.
   const ExerciseOutcome o = ex->outcome();
   EXPECT_EQ(o.phase, KnotPhase::Throwing);
-  EXPECT_EQ(o.knotClass, engine::SurgicalKnotClass::HalfKnot);
-  ASSERT_EQ(o.throws.size(), 1u);
-  EXPECT_EQ(o.throws[0].handedness, engine::Handedness::Left);
-  EXPECT_FALSE(o.throws[0].isDouble);
-  EXPECT_NEAR(o.throws[0].turns, 1.31, 0.01);
-  EXPECT_TRUE(o.threaded);
+  test::expectLeftHalfKnot(o, 1.31, 0.01);
   EXPECT_FALSE(o.tight);
   // A reading that misses the throw may read its wraps as a loop, never for a second on end.
   EXPECT_EQ(o.loops, 0);

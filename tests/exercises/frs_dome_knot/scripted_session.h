@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the tests that play a shipped trajectory through the FRS dome exercise: the shipped
-// config at 120 segments, the targets sampled at the start of each step as the CLI run does, to
-// the script's end plus 0.5 s.
+// config at the segments the script runs at, the targets sampled at the start of each step as the
+// CLI run does, to the script's end plus 0.5 s.
 
 #include <gtest/gtest.h>
 
@@ -24,11 +24,13 @@ struct ScriptedSession {
   double maxThreadPenetration = 0, maxShapePenetration = 0;  ///< [m]
 };
 
-// Plays `script` to its end plus 0.5 s and finishes the session; `onReading(t, knot)` sees
-// every knot reading as it is taken.
+// Plays `script` with the thread in `segments` segments to its end plus 0.5 s and finishes the
+// session; `onReading(t, knot)` sees every knot reading as it is taken.
 inline void playScript(const std::string& script, ScriptedSession& s,
-                       const std::function<void(double, const engine::SurgicalKnotReport&)>& onReading = {}) {
-  const FrsDomeKnotLoad load = loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml", {"thread.segments=120"});
+                       const std::function<void(double, const engine::SurgicalKnotReport&)>& onReading = {},
+                       int segments = 120) {
+  const FrsDomeKnotLoad load =
+      loadFrsDomeKnotConfig("assets/exercises/frs-dome-knot.yaml", {"thread.segments=" + std::to_string(segments)});
   ASSERT_TRUE(load.config) << allErrors(load.errors);
   std::string error;
   s.exercise = FrsDomeKnotExercise::create(*load.config, error);
@@ -51,6 +53,27 @@ inline void playScript(const std::string& script, ScriptedSession& s,
     if (onReading) onReading(ex.world().time(), ex.progress().lastReading());
   }
   ex.finish();
+}
+
+// The session ran without solver trouble or rupture; the left and right drivers grasped
+// `leftGrasps` and `rightGrasps` times and dropped nothing.
+inline void expectCleanHandling(const ScriptedSession& s, int leftGrasps, int rightGrasps) {
+  EXPECT_FALSE(s.trouble);
+  EXPECT_EQ(s.exercise->progress().ruptures(), 0);
+  const Metrics m = s.exercise->metrics();
+  EXPECT_EQ(m.grasps[static_cast<int>(Instrument::LeftDriver)], leftGrasps);
+  EXPECT_EQ(m.grasps[static_cast<int>(Instrument::RightDriver)], rightGrasps);
+  EXPECT_EQ(m.drops[static_cast<int>(Instrument::LeftDriver)] + m.drops[static_cast<int>(Instrument::RightDriver)], 0);
+}
+
+// The outcome is a half knot through the eyelets: one left single throw of `turns` turns.
+inline void expectLeftHalfKnot(const ExerciseOutcome& o, double turns, double tolerance) {
+  EXPECT_TRUE(o.threaded);
+  EXPECT_EQ(o.knotClass, engine::SurgicalKnotClass::HalfKnot);
+  ASSERT_EQ(o.throws.size(), 1u);
+  EXPECT_EQ(o.throws[0].handedness, engine::Handedness::Left);
+  EXPECT_FALSE(o.throws[0].isDouble);
+  EXPECT_NEAR(o.throws[0].turns, turns, tolerance);
 }
 
 }  // namespace exercises::test
