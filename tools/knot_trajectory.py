@@ -25,8 +25,9 @@ wraps (the stiff tail springs as it is let go and the double loses a wrap: a hal
 runs between the open jaws, so they leave it sideways along +y (lifted or moved along -y they
 drag it, and the tail is pulled back out through the wraps), rise, turn to point down across the
 tail and take it 3.75 mm from its end. Both legs are then pulled apart along x, low over the
-dome, in two 3 s stages; the knot slides down onto the eyelets (34 thread radii, 1.2 mm from
-the ring, 2.5 N at most; tests/exercises/frs_dome_knot/tightened_throw_test.cpp).
+dome, in three 3 s stages; the knot slides down onto the eyelets (34 thread radii after the
+second) and closes on them: tight, 13.5 radii, 0.7 mm from the ring, under 11.2 N at most
+(rupture 17.4 N; tests/exercises/frs_dome_knot/tightened_throw_test.cpp).
 
 The air knot goes on from the first throw: both drivers pull the legs apart slowly and crossed (4.5 s),
 the tail to +x and the strand to -x, to close the throw above the right eyelet, away from the
@@ -193,12 +194,14 @@ def tightened_throw():
     left.move(0.2, jaw=CLOSED)
     left.move(0.2)
     right.hold(left.t)
-    # 8. the legs pulled apart along x, low over the dome, in two stages: the knot slides down
-    #    onto the eyelets and closes
+    # 8. the legs pulled apart along x, low over the dome, in three 3 s stages: the knot slides
+    #    down onto the eyelets, then closes on them (pulled 1.4 mm further each way it breaks)
     left.move(3.0, pos=(0.040, 0.005, 0.092))
     right.move(3.0, pos=(-0.045, 0.007, 0.115))
     left.move(3.0, pos=(0.055, 0.004, 0.092))
     right.move(3.0, pos=(-0.065, 0.007, 0.100))
+    left.move(3.0, pos=(0.06095, 0.00315, 0.0903))
+    right.move(3.0, pos=(-0.07095, 0.007, 0.0949))
     # 9. held
     end = max(left.t, right.t) + 1.0
     for tr in (left, right, scissors):
@@ -222,7 +225,7 @@ def air_knot():
 TRAJECTORIES = {
     "first-throw": (first_throw, "first throw", 120),
     "air-knot": (air_knot, "first throw tightened in the air", 120),
-    "tightened-throw": (tightened_throw, "first throw handed over and tightened onto the eyelets", 240),
+    "tightened-throw": (tightened_throw, "first throw handed over and tightened on the eyelets", 240),
 }
 
 

@@ -1,4 +1,4 @@
-# The FRS dome knot's first throw handed over and tightened onto the eyelets through the physics, written by tools/knot_trajectory.py
+# The FRS dome knot's first throw handed over and tightened on the eyelets through the physics, written by tools/knot_trajectory.py
 # (its docstring says how). Run with --set thread.segments=240:
 #   suturesim run frs-dome-knot --headless --set thread.segments=240 \
 #     --script assets/trajectories/frs-dome-knot-tightened-throw.yaml
@@ -73,8 +73,10 @@ keyframes:
   - {time: 29.500, instrument: left_driver, position: [0.04000, 0.00500, 0.09200], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
   - {time: 32.500, instrument: left_driver, position: [0.05500, 0.00400, 0.09200], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
   - {time: 32.550, instrument: left_driver, position: [0.05500, 0.00400, 0.09200], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
-  - {time: 33.500, instrument: left_driver, position: [0.05500, 0.00400, 0.09200], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
-  - {time: 33.550, instrument: left_driver, position: [0.05500, 0.00400, 0.09200], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
+  - {time: 35.550, instrument: left_driver, position: [0.06095, 0.00315, 0.09030], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
+  - {time: 35.600, instrument: left_driver, position: [0.06095, 0.00315, 0.09030], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
+  - {time: 36.550, instrument: left_driver, position: [0.06095, 0.00315, 0.09030], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
+  - {time: 36.600, instrument: left_driver, position: [0.06095, 0.00315, 0.09030], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
   - {time: 0.000, instrument: right_driver, position: [0.08200, 0.00700, 0.10500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
   - {time: 0.500, instrument: right_driver, position: [0.08200, 0.00700, 0.08930], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
   - {time: 0.550, instrument: right_driver, position: [0.08200, 0.00700, 0.08930], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
@@ -106,12 +108,14 @@ keyframes:
   - {time: 29.500, instrument: right_driver, position: [-0.04500, 0.00700, 0.11500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 32.500, instrument: right_driver, position: [-0.06500, 0.00700, 0.10000], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 32.550, instrument: right_driver, position: [-0.06500, 0.00700, 0.10000], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
-  - {time: 33.500, instrument: right_driver, position: [-0.06500, 0.00700, 0.10000], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
-  - {time: 33.550, instrument: right_driver, position: [-0.06500, 0.00700, 0.10000], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 35.550, instrument: right_driver, position: [-0.07095, 0.00700, 0.09490], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 35.600, instrument: right_driver, position: [-0.07095, 0.00700, 0.09490], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 36.550, instrument: right_driver, position: [-0.07095, 0.00700, 0.09490], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 36.600, instrument: right_driver, position: [-0.07095, 0.00700, 0.09490], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 0.000, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
   - {time: 16.800, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
   - {time: 16.850, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
   - {time: 19.500, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
   - {time: 19.550, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
-  - {time: 33.500, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
-  - {time: 33.550, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
+  - {time: 36.550, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
+  - {time: 36.600, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}

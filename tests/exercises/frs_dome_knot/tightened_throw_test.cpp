@@ -2,7 +2,7 @@
 // segments: the first throw's wraps are tucked (the left jaws turned to point along +x and drawn
 // on through them with the tail's end), the end is handed over (the jaws open and back out,
 // leaving it through the wraps), the jaws come round and take the tail again, and both legs are
-// pulled apart along x until the knot lies on the eyelets.
+// pulled apart along x until the knot lies tight on the eyelets.
 
 #include <gtest/gtest.h>
 
@@ -13,21 +13,22 @@
 namespace exercises {
 namespace {
 
-// Measured (240 segments: at 120 a knot drawn this tight passes through itself, README
-// "Exercises"; the x86-64-v3 build, the targets sampled at the start of each step as the CLI run
-// does): the tuck reads a left double throw of 2.16-2.19 turns from 16.25 to 16.95 s; opening
-// the jaws lets the stiff tail spring and the double loses a wrap, so from 17.0 s on every
-// reading is one left single throw. The jaws take the tail again at 26.1 s and the pull draws
-// the knot from 56 thread radii (4.3 mm knot radius at 34 r) down onto the eyelets: 34.1 r,
-// 1.2 mm from the ring, 1.48 turns, under 1.43 N at the end (2.54 N at most), so not an air knot,
-// though not yet tight (16 r). The strands overlap at most 3.7 um (0.03 r); the thread sinks
-// 29.8 um (0.24 r) into a shape once, at 9.85 s while the tail is wound (the first throw's
-// spiral, which at 120 segments sinks 0.10 r), and at most 0.08 r after the hand-over: the steps
-// are redone in halves down to h/32 and the deepest is kept. The bounds are the measured numbers
-// with room for rounding, not for a different knot. About 6 minutes (Release, one core).
+// Measured (240 segments: at 120 a knot drawn this tight passes through itself, README "Exercises";
+// the x86-64-v3 build, the targets sampled at the start of each step as the CLI run does): the tuck
+// reads a left double throw of 2.16-2.19 turns from 16.25 to 16.95 s; opening the jaws lets the
+// stiff tail spring and the double loses a wrap, so from 17.0 s on every reading is one left single
+// throw. The jaws take the tail again at 26.1 s and the pull draws the knot from 56 thread radii
+// down onto the eyelets (34.1 r at 32.5 s, under 2.5 N), then closes it there: tight (16 r) from
+// 35.1 s, 13.5 r at the end, 0.7 mm from the ring, 1.41 turns, seated, not an air knot; the tension
+// peaks at 11.2 N (rupture 17.4 N: pulled 1.4 mm further each way it breaks) and eases to 8.1 N
+// held. The strands overlap at most 3.7 um (0.03 r); the thread sinks 29.8 um (0.24 r) into a shape
+// once, at 9.85 s while the tail is wound (the first throw's spiral, which at 120 segments sinks
+// 0.10 r), and at most 0.08 r after the hand-over: the steps are redone in halves down to h/32 and
+// the deepest is kept. The bounds are the measured numbers with room for rounding, not for a
+// different knot. About 6 minutes (Release, one core).
 constexpr double kDoubleFrom = 16.25, kDoubleTo = 16.95, kHandedOver = 17.0;  // [s]
 
-TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsDrawnDownOntoTheEyelets) {
+TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsTightenedOnTheEyelets) {
   int doubleReadings = 0, tuckReadings = 0, laterReadings = 0, laterThrows = 0;
   test::ScriptedSession session;
   test::playScript(
@@ -61,15 +62,15 @@ TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsDrawnDownOntoTheEyelet
   EXPECT_LT(session.maxShapePenetration, 0.25 * session.radius);
   EXPECT_EQ(tuckReadings, 15);
   EXPECT_EQ(doubleReadings, tuckReadings);
-  EXPECT_GT(laterReadings, 340);
+  EXPECT_GT(laterReadings, 400);
   EXPECT_EQ(laterThrows, laterReadings);
-  // Drawn down onto the eyelets: a half knot through them, seated (not in the air), not tight.
-  test::expectLeftHalfKnot(o, 1.48, 0.02);
-  EXPECT_NEAR(o.tightness, 34.1, 1.0);
-  EXPECT_NEAR(o.ringDistance, 1.2e-3, 0.2e-3);
+  // Drawn down onto the eyelets and closed: a half knot through them, tight and seated.
+  test::expectLeftHalfKnot(o, 1.41, 0.02);
+  EXPECT_NEAR(o.tightness, 13.5, 0.5);
+  EXPECT_NEAR(o.ringDistance, 0.7e-3, 0.2e-3);
   EXPECT_FALSE(o.airKnot);
-  EXPECT_FALSE(o.tight);
-  EXPECT_NEAR(m.tensionMax, 2.54, 0.1);
+  EXPECT_TRUE(o.tight);
+  EXPECT_NEAR(m.tensionMax, 11.2, 0.3);
   EXPECT_EQ(o.loops, 0);
 }
 
