@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The FRS dome knot's first throw, and an air knot, as scripted trajectories (exercises/trajectory.h).
+"""The FRS dome knot's first throw, that throw tightened, and an air knot, as scripted trajectories
+(exercises/trajectory.h).
 
     python3 tools/knot_trajectory.py first-throw assets/trajectories/frs-dome-knot-first-throw.yaml
     python3 tools/knot_trajectory.py tightened-throw assets/trajectories/frs-dome-knot-tightened-throw.yaml
@@ -29,16 +30,17 @@ dome, in three 3 s stages; the knot slides down onto the eyelets (34 thread radi
 second) and closes on them: tight, 13.5 radii, 0.7 mm from the ring, under 11.2 N at most
 (rupture 17.4 N; tests/exercises/frs_dome_knot/tightened_throw_test.cpp).
 
-The air knot goes on from the first throw: both drivers pull the legs apart slowly and crossed (4.5 s),
-the tail to +x and the strand to -x, to close the throw above the right eyelet, away from the
-ring. Not working yet: at 120 segments the throw draws to 20.9 thread radii (tight is 16),
+The air knot goes on from the first throw: both drivers pull the legs apart slowly and crossed
+(4.5 s), the tail to +x and the strand to -x, to close the throw above the right eyelet, away
+from the ring. Not working yet: at 120 segments the throw draws to 20.9 thread radii (tight is 16),
 then its strands pass through each other under about 1 N (a 1.25 mm segment cannot hold the
 2-radius bend of a tight knot); at `--set thread.segments=240` nothing passes through, but the
 pull backs the jaws out of the wrap round them, which slides off over the tail's end they hold
 and undoes the throw at 17.75 s (README, "Exercises", tightening).
 
-The knot recogniser reads the throw from the thread as it forms; it needs the thread at 120
-segments (`--set thread.segments=120`). What it does and does not do yet: README, "Exercises".
+The knot recogniser reads the throw from the thread as it forms; each script is run at the
+segments its file's header gives (120, or 240 to tighten: at 120 a knot drawn tight passes
+through itself). What it does and does not do yet: README, "Exercises".
 """
 import math
 import sys
