@@ -23,10 +23,10 @@ namespace {
 // peaks at 11.2 N (rupture 17.4 N: pulled 1.4 mm further each way it breaks) and eases to 8.1 N
 // held. The strands overlap at most 3.7 um (0.03 r); the thread sinks 29.8 um (0.24 r) into a shape
 // once, at 9.84 s while the tail is wound (into the left driver's shaft, within a step split 6
-// ways; the first throw's spiral at 120 segments sinks 0.10 r), and at most 0.08 r after the hand-
-// over: the steps are redone in halves down to h/32 and the deepest is kept. The bounds are the
-// measured numbers with room for rounding, not for a different knot. About 6 minutes (Release, one
-// core).
+// ways; the first throw's spiral at 120 segments sinks 0.10 r), and at most 0.08 r after the
+// hand-over: the steps are redone in halves down to h/32 and the deepest is kept. The bounds are
+// the measured numbers with room for rounding, not for a different knot. About 6 minutes (Release,
+// one core).
 constexpr double kDoubleFrom = 16.25, kDoubleTo = 16.95, kHandedOver = 17.0;  // [s]
 
 TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsTightenedOnTheEyelets) {
