@@ -197,7 +197,7 @@ def tightened_throw():
     left.move(0.2)
     right.hold(left.t)
     # 8. the legs pulled apart along x, low over the dome, in three 3 s stages: the knot slides
-    #    down onto the eyelets, then closes on them (pulled 1.4 mm further each way it breaks)
+    #    down onto the eyelets, then closes on them (pulled 1 mm further each way it breaks)
     left.move(3.0, pos=(0.040, 0.005, 0.092))
     right.move(3.0, pos=(-0.045, 0.007, 0.115))
     left.move(3.0, pos=(0.055, 0.004, 0.092))
