@@ -170,16 +170,18 @@ def tightened_throw():
     left, right, scissors = wound_first_throw()
     # 5. the tuck: the jaws turned about the tip to point along +x, so that they go on through
     #    the wraps, and drawn on through them with the tail's end while the strand is led off
+    tuck = (0.0205, -0.009, 0.098)
     left.move(1.5, q=(1.0, 0.0, 0.0, 0.0))
     right.hold(left.t)
-    left.move(2.1, pos=(0.0205, -0.009, 0.098))
+    left.move(2.1, pos=tuck)
     right.move(2.1, pos=(-0.015, 0.007, 0.137))
     scissors.hold(left.t)
     # 6. the hand-over: the jaws let the end go and back out 14 mm, leaving the end through the
     #    wraps (the stiff tail springs and the double throw loses a wrap: a half knot)
     left.move(0.3, jaw=OPEN)
     right.hold(left.t)
-    left.move(2.0, pos=(0.0065, -0.009, 0.098))
+    back = (tuck[0] - 0.014, tuck[1], tuck[2])
+    left.move(2.0, pos=back)
     right.hold(left.t)
     settled = left.t + 0.3
     for tr in (left, right, scissors):
@@ -187,12 +189,14 @@ def tightened_throw():
     # 7. clear of the thread that runs between the open jaws: sideways off it along +y (lifting or
     #    moving along -y drags it and pulls the tail out through the wraps), up, a pause, turned
     #    to point down across the tail, then the tail taken 3.75 mm from its end
-    left.move(1.5, pos=(0.0065, 0.021, 0.098))
-    left.move(0.8, pos=(0.0065, 0.021, 0.113))
+    aside = (back[0], back[1] + 0.030, back[2])
+    left.move(1.5, pos=aside)
+    left.move(0.8, pos=(aside[0], aside[1], aside[2] + 0.015))
     left.move(1.0)
     left.move(1.0, q=jaws_down_holding_thread_along(0.922))
-    left.move(1.2, pos=(0.0172, 0.0027, 0.0995))
-    left.move(0.6, pos=(0.0172, 0.0027, 0.0895))
+    take = (0.0172, 0.0027, 0.0895)   # the tip 2.2 mm below the tail 3.75 mm from its end, at 19.5 s
+    left.move(1.2, pos=(take[0], take[1], take[2] + 0.010))
+    left.move(0.6, pos=take)
     left.move(0.2, jaw=CLOSED)
     left.move(0.2)
     right.hold(left.t)

@@ -193,6 +193,7 @@ int World::dropPinchedContacts(Real h) {
     return shapeOwner_[shape] >= 0 ? 2 + shapeOwner_[shape] : shapeNeedle_[shape] >= 0 ? 1 : 0;
   };
   const auto key = [](const Contact& c) { return std::tuple<int, int, int>(c.a.thread, c.shape, c.a.segment); };
+  const auto radius = [this](const Contact& c) { return 0.5 * threads_[c.a.thread].material().collisionDiameter; };
   for (auto it = passing_.begin(); it != passing_.end();) {
     const bool overlapping = std::any_of(contacts_.begin(), contacts_.end(),
                                          [&](const Contact& c) { return !c.threadThread() && key(c) == *it && c.gap < 0; });
@@ -206,7 +207,7 @@ int World::dropPinchedContacts(Real h) {
   // and the yielding surface close in the step; `facing`: only the surfaces that face it (from
   // the others the thread squeezes out sideways).
   const auto room = [&](const Contact& yielding, bool facing) {
-    const Real r = 0.5 * threads_[yielding.a.thread].material().collisionDiameter;
+    const Real r = radius(yielding);
     Real least = std::numeric_limits<Real>::infinity();
     for (const Contact& c : contacts_) {
       if (c.threadThread() || c.a.thread != yielding.a.thread || rank(c.shape) >= rank(yielding.shape)) continue;
@@ -219,9 +220,7 @@ int World::dropPinchedContacts(Real h) {
     }
     return least - closing(yielding);
   };
-  const auto allowance = [&](const Contact& c) {
-    return kAllowedPenetration * 0.5 * threads_[c.a.thread].material().collisionDiameter;
-  };
+  const auto allowance = [&](const Contact& c) { return kAllowedPenetration * radius(c); };
   // A pinch: no room between the two surfaces for the thread. Round it the yielding surface has
   // sunk into the thread too, and its contacts there push the thread apart along itself, which
   // it cannot stretch to: those that overlap, or will in the step, where the thread lies on the
@@ -235,7 +234,7 @@ int World::dropPinchedContacts(Real h) {
   for (std::size_t i : seeds) {
     const Contact& p = contacts_[i];
     passing_.insert(key(p));
-    const Real reach = collisionShapes_[p.shape].radius + threads_[p.a.thread].material().collisionDiameter;
+    const Real reach = collisionShapes_[p.shape].radius + 2 * radius(p);
     for (const Contact& c : contacts_)
       if (c.shape == p.shape && c.a.thread == p.a.thread && c.gap < closing(c) && (c.pointA - p.pointA).norm() < reach &&
           room(c, false) < allowance(c))
