@@ -124,7 +124,12 @@ void play(FrsDomeKnotExercise& ex, const exercises::Trajectory& script, double u
     peak = std::max(peak, static_cast<double>(r.maxTension));
     deep.add(r);
     if (!out) continue;
-    if (r.diverged || r.solverFailed || r.nanCount > 0) std::fprintf(out, "TROUBLE at %.3f s\n", r.time);
+    if (r.diverged || r.solverFailed || r.nanCount > 0)
+      std::fprintf(out, "TROUBLE at %.3f s:%s%s%s, %d substeps, tension up to %.3g N\n", r.time,
+                   r.diverged ? " diverged" : "", r.solverFailed ? " solve failed" : "",
+                   r.nanCount > 0 ? " not finite (state restored)" : "", r.substeps, r.maxTension);
+    for (const engine::BreakEvent& b : ex.world().breakEvents())  // this step's
+      std::fprintf(out, "BREAK %.4f s thread %d segment %d at %.3g N\n", b.time, b.thread, b.segment, b.tension);
     const auto& e = ex.progress().events();
     for (; events < e.size(); ++events)
       std::fprintf(out, "EVENT %.2f %s %s\n", e[events].time, exercises::knotEventName(e[events].kind), e[events].detail.c_str());

@@ -6,6 +6,7 @@ scripted trajectories (exercises/trajectory.h).
     python3 tools/knot_trajectory.py tightened-throw assets/trajectories/frs-dome-knot-tightened-throw.yaml
     python3 tools/knot_trajectory.py air-knot assets/trajectories/frs-dome-knot-air-knot.yaml
     python3 tools/knot_trajectory.py cut-tails assets/trajectories/frs-dome-knot-cut-tails.yaml
+    python3 tools/knot_trajectory.py second-throw-wrap /tmp/second-throw-wrap.yaml   (a probe base)
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
 eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
@@ -220,13 +221,65 @@ def pulled(tracks, stages, hold=1.0):
     return list(tracks)
 
 
+# 8. the legs pulled apart along x, low over the dome, in three 3 s stages: the knot slides down
+#    onto the eyelets, then closes on them (pulled 1 mm further each way it breaks)
+TIGHTENING = [(3.0, (0.040, 0.005, 0.092), (-0.045, 0.007, 0.115)),
+              (3.0, (0.055, 0.004, 0.092), (-0.065, 0.007, 0.100)),
+              (3.0, (0.06095, 0.00315, 0.0903), (-0.07095, 0.007, 0.0949))]
+
+
 def tightened_throw():
-    # 8. the legs pulled apart along x, low over the dome, in three 3 s stages: the knot slides
-    #    down onto the eyelets, then closes on them (pulled 1 mm further each way it breaks)
-    return pulled(retaken_throw(), [
-        (3.0, (0.040, 0.005, 0.092), (-0.045, 0.007, 0.115)),
-        (3.0, (0.055, 0.004, 0.092), (-0.065, 0.007, 0.100)),
-        (3.0, (0.06095, 0.00315, 0.0903), (-0.07095, 0.007, 0.0949))])
+    return pulled(retaken_throw(), TIGHTENING)
+
+
+def second_throw_wrap():
+    """A start of the second throw, not a throw yet (README, "Not done yet"): the textbook
+    instrument tie's wrap. The left lets the tail go and points its jaws along -y 34 mm above
+    where the tail lies; the right, facing them (pointing +y, so that its body never sweeps round
+    the left's), holds the needle so that the swage lies straight inwards from its grip, and
+    circles the left jaws' axis at 23 mm, clockwise seen along +y, the swage 13 mm from the axis
+    and 4 mm behind the left's tip: the strand winds once round the left jaws. They open, ready to
+    take the tail."""
+    left, right, scissors = pulled(retaken_throw(), TIGHTENING, hold=0.0)
+    tip = (0.0299, -0.0178, 0.126)   # over the tail 30 mm from the knot, 1.5 mm beyond it
+    # the needle sits 4 mm behind the right's tip, the swage 4 mm behind the left's
+    centre = (tip[0], tip[1] + 0.008, tip[2])
+    knot = (-0.0030, 0.0012, 0.0953)
+    grip, lead, period = 0.023, 0.6, 5.0
+
+    def right_pose(a):
+        u = (math.cos(a), 0.0, math.sin(a))
+        t = (-math.sin(a), 0.0, math.cos(a))
+        s = 1 / math.sqrt(2)   # the jaws' y and z at 45 degrees put the swage straight in
+        y = tuple(s * (u[i] + t[i]) for i in range(3))
+        z = tuple(s * (u[i] - t[i]) for i in range(3))
+        return tuple(centre[i] + grip * u[i] for i in range(3)), quat((0.0, 1.0, 0.0), y, z)
+
+    # 9. the left lets the tail go, rises, closes and goes over the tail
+    left.move(0.3, jaw=OPEN)
+    left.move(0.8, pos=(left.pos[0], left.pos[1], left.pos[2] + 0.020))
+    left.move(0.3, jaw=CLOSED)
+    left.move(1.5, pos=tip, q=quat((0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)))
+    # 10. the right up, over and down to the orbit's start, `lead` past the point opposite the knot
+    a0 = math.atan2(knot[2] - centre[2], knot[0] - centre[0]) - math.pi + lead
+    start, q0 = right_pose(a0)
+    right.move(1.2, pos=(-0.030, centre[1], 0.150), stop=False)
+    right.move(1.2, pos=(start[0], centre[1], 0.158), q=q0, stop=False)
+    right.move(0.8, pos=start)
+    right.hold(left.t)
+    left.hold(right.t)
+    # 11. round the left jaws, a whole turn and twice the lead, a decreasing (clockwise along +y)
+    total = 2 * math.pi + 2 * lead
+    n = int(round(12 * total / (2 * math.pi)))
+    for k in range(1, n + 1):
+        pos, q = right_pose(a0 - total * k / n)
+        right.move(period * total / (2 * math.pi) / n, pos=pos, q=q, stop=(k == n))
+    # 12. the left opens, ready to take the tail
+    left.hold(right.t)
+    left.move(0.3, jaw=0.4)
+    for tr in (left, right, scissors):
+        tr.hold(left.t + 1.0)
+    return [left, right, scissors]
 
 
 def cut_tails():
@@ -268,6 +321,7 @@ TRAJECTORIES = {
     "tightened-throw": (tightened_throw, "first throw handed over and tightened on the eyelets", 240),
     "air-knot": (air_knot, "first throw handed over and tightened in the air", 240),
     "cut-tails": (cut_tails, "first throw tightened on the eyelets, then both tails cut", 240),
+    "second-throw-wrap": (second_throw_wrap, "first throw tightened, then a second throw's wrap (a probe base)", 240),
 }
 
 

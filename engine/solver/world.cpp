@@ -185,12 +185,16 @@ int World::dropPinchedContacts(Real h) {
   // contacts no motion keeps, and the solve answered them with impulses no thread carries (62 N
   // two steps after touching, and the thread broke: tests/engine/rigid/pinch_test.cpp). The thread
   // stays on the surface that ranks first (static and mounted shapes, then needles, then
-  // instruments in id order) and the other passes through it there, as a real jaw squeezes into
-  // silicone: its contacts go where they press the thread on that surface, and they stay gone
-  // until the two are clear of each other (once past the centreline they would push the thread
-  // on through the surface).
-  const auto rank = [this](int shape) {
-    return shapeOwner_[shape] >= 0 ? 2 + shapeOwner_[shape] : shapeNeedle_[shape] >= 0 ? 1 : 0;
+  // instruments in id order, and within one its shaft, upper jaw, lower jaw) and the other passes
+  // through it there, as a real jaw squeezes into silicone: its contacts go where they press the
+  // thread on that surface, and they stay gone until the two are clear of each other (once past
+  // the centreline they would push the thread on through the surface). Jaws closing on thread
+  // they do not hold squeeze it between them alike (9.7 MN in one step: pinch_test.cpp).
+  const int firstInstrumentShape = static_cast<int>(shapes_.size());
+  const auto rank = [this, firstInstrumentShape](int shape) {
+    if (shapeOwner_[shape] >= 0)
+      return 2 + kInstrumentShapes * shapeOwner_[shape] + (shape - firstInstrumentShape) % kInstrumentShapes;
+    return shapeNeedle_[shape] >= 0 ? 1 : 0;
   };
   const auto key = [](const Contact& c) { return std::tuple<int, int, int>(c.a.thread, c.shape, c.a.segment); };
   const auto radius = [this](const Contact& c) { return 0.5 * threads_[c.a.thread].material().collisionDiameter; };

@@ -116,9 +116,11 @@ TEST(Grasp, TheThreadLeavesTurningJawsInTheirPlane) {
 // A thread grasped at its start (jaws along y across it at the origin) that comes back across
 // the same closed jaws 3 mm along them, 0.7 mm up: inside the upper jaw, in the region the grasp
 // holds but not on the stretch held. Its contacts with the jaws count (World::dropHeldContacts),
-// so it is pushed out; when every contact in that region was dropped as held, a wrap round the
-// closed jaws crossing the groove between them sank into them freely (1.05 mm into a jaw in a
-// tightening knot).
+// so it is pushed out of the upper jaw; when every contact in that region was dropped as held, a
+// wrap round the closed jaws crossing the groove between them sank into them freely (1.05 mm into
+// a jaw in a tightening knot). Pushed down between the closing jaws it has no room: it stays on
+// the upper jaw and the lower passes through it (World::dropPinchedContacts); before, the jaws
+// squeezed it out sideways with 1.2 MN over 21 substeps.
 TEST(Grasp, ThreadComingBackAcrossTheHoldingJawsCollidesWithThem) {
   World world(test::weightlessWorld());
   ThreadDef d;
@@ -132,10 +134,13 @@ TEST(Grasp, ThreadComingBackAcrossTheHoldingJawsCollidesWithThem) {
   // Contacts of the stretch coming back with the jaws, between them (|x|, |z| < jawRadius), in
   // the steps after the grasp.
   int between = 0;
+  Real closedForce = 0;  // on the jaws once they are closed
   while (world.time() < 0.1) {
     const StepReport r = world.step();
     ASSERT_EQ(r.nanCount, 0);
     ASSERT_FALSE(r.solverFailed);
+    if (world.instrument(driver).pose.jaw == 0)
+      closedForce = std::max(closedForce, world.instrument(driver).contactForce);
     if (!world.instrument(driver).grasp.active()) continue;
     for (const Contact& c : world.contacts())
       between += !c.threadThread() && world.shapeOwner(c.shape) == driver && c.a.segment >= 40 &&
@@ -144,21 +149,26 @@ TEST(Grasp, ThreadComingBackAcrossTheHoldingJawsCollidesWithThem) {
   const Grasp g = world.instrument(driver).grasp;
   ASSERT_TRUE(g.active());
   EXPECT_LT(g.segment, 30);  // the first stretch, not the one coming back
-  // Measured: 59 with the held stretch, 4 when every contact between the jaws was dropped.
+  // Measured: 314 with the held stretch (59 before the jaws pinched it), 4 when every contact
+  // between the jaws was dropped.
   EXPECT_GE(between, 30);
   // The closed jaws' axes: x = 0, z = +-jawRadius, y within the jaws (tip at y = 5 mm).
   const Real r = 0.5 * d.material.collisionDiameter;
   const Thread& t = world.threads()[0];
-  Real nearest = 1;
+  Real upper = 1, lower = 1;  // nearest node to each jaw's surface
   for (int i = 40; i < t.nodeCount(); ++i) {
     const Vec3& x = t.nodes()[i].x;
     if (std::abs(x.y()) > 0.5 * geometry.jawLength - geometry.jawRadius) continue;
-    for (const Real axis : {geometry.jawRadius, -geometry.jawRadius})
-      nearest = std::min(nearest, std::hypot(x.x(), x.z() - axis) - geometry.jawRadius - r);
+    upper = std::min(upper, std::hypot(x.x(), x.z() - geometry.jawRadius) - geometry.jawRadius - r);
+    lower = std::min(lower, std::hypot(x.x(), x.z() + geometry.jawRadius) - geometry.jawRadius - r);
   }
-  std::printf("thread back across the holding jaws: %d contacts between them; its nearest node %.2e m from their "
-              "surface\n", between, nearest);
-  EXPECT_GT(nearest, -0.1 * r);
+  std::printf("thread back across the holding jaws: %d contacts between them; its nearest node %.2e m from the "
+              "upper jaw, %.2e m from the lower; closed jaws' force at most %.2e N\n", between, upper, lower,
+              closedForce);
+  EXPECT_GT(upper, -0.1 * r);
+  // Through the lower jaw by its width and what it keeps off the upper: measured -2.2 r.
+  EXPECT_GT(lower, -2.5 * r);
+  EXPECT_LT(closedForce, 0.01);  // measured 1.8e-3 N
 }
 
 // A thread clamped at one end, grasped at the other and pulled straight away at 0.5 m/s: it

@@ -140,5 +140,40 @@ TEST(Pinch, OpenJawsScoopThreadOffAPlaneAndGraspIt) {
   EXPECT_LT((held - test::anchorPoint(s)).norm(), 0.1 * r);
 }
 
+// Two weightless 3 cm threads along x across open jaws (0.6 rad, along y, opening along z), 3 and
+// 7 mm behind their tip in the plane between them, the jaws told to close. They hold the nearer
+// to their middle axis (a tie: the first thread) and squeeze the other between them with no
+// room: the lower jaw passes through it. Before, the two jaws answered it with 7.2 kN in one
+// step and broke it (a knot probe of 2026-12-24 met 20 kN and six breaks in one step).
+TEST(Pinch, JawsClosingOnThreadTheyDoNotHoldLetItThrough) {
+  World world(test::weightlessWorld());
+  InstrumentDef def;
+  def.pose.orientation = test::jawFrame(Vec3::UnitY(), Vec3::UnitZ());
+  def.pose.tip = Vec3(0, 0.010, 0);
+  def.pose.jaw = 0.6;
+  for (const Real y : {0.007, 0.003}) {
+    ThreadDef d = test::threeCentimetreThread();
+    d.start = Vec3(-0.015, y, 0);
+    world.createThread(d);
+  }
+  const int driver = world.addInstrument(def);
+  InstrumentPose target = def.pose;
+  target.jaw = 0;
+  world.setInstrumentTarget(driver, target);
+  Real most = 0;
+  while (world.time() < 0.12) {
+    const StepReport r = world.step();
+    ASSERT_FALSE(r.diverged);
+    ASSERT_EQ(r.breaks, 0);
+    most = std::max(most, world.instrument(driver).contactForce);
+  }
+  const InstrumentState& s = world.instrument(driver);
+  ASSERT_EQ(s.pose.jaw, 0);
+  ASSERT_TRUE(s.grasp.active());
+  EXPECT_EQ(world.threads().size(), 2u);
+  std::printf("jaws closed on two threads: holds thread %d, at most %.3g N on the jaws\n", s.grasp.thread, most);
+  EXPECT_LT(most, 0.1);
+}
+
 }  // namespace
 }  // namespace engine
