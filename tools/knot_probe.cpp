@@ -105,6 +105,16 @@ void logReading(FILE* out, const FrsDomeKnotExercise& ex, double tension, double
   std::fprintf(out, " deep=%.1f/%.1fum sub=%d\n", deep.thread * 1e6, deep.shape * 1e6, deep.substeps);
 }
 
+const char* instrumentEventName(engine::InstrumentEventKind kind) {
+  switch (kind) {
+    case engine::InstrumentEventKind::Grasp: return "GRASP";
+    case engine::InstrumentEventKind::Release: return "RELEASE";
+    case engine::InstrumentEventKind::Drop: return "DROP";
+    case engine::InstrumentEventKind::Cut: return "CUT";
+  }
+  return "?";
+}
+
 // Steps `ex` with `script`'s targets until `until`; logs to `out` when given, renders `shots`.
 void play(FrsDomeKnotExercise& ex, const exercises::Trajectory& script, double until, FILE* out, Shots* shots,
           std::unique_ptr<app::OffscreenRenderer>& gfx) {
@@ -130,6 +140,9 @@ void play(FrsDomeKnotExercise& ex, const exercises::Trajectory& script, double u
                    r.nanCount > 0 ? " not finite (state restored)" : "", r.substeps, r.maxTension);
     for (const engine::BreakEvent& b : ex.world().breakEvents())  // this step's
       std::fprintf(out, "BREAK %.4f s thread %d segment %d at %.3g N\n", b.time, b.thread, b.segment, b.tension);
+    for (const engine::InstrumentEvent& i : ex.world().instrumentEvents())  // this step's
+      std::fprintf(out, "%s %.4f s instrument %d thread %d segment %d u %.2f\n", instrumentEventName(i.kind), i.time,
+                   i.instrument, i.thread, i.segment, i.u);
     const auto& e = ex.progress().events();
     for (; events < e.size(); ++events)
       std::fprintf(out, "EVENT %.2f %s %s\n", e[events].time, exercises::knotEventName(e[events].kind), e[events].detail.c_str());
