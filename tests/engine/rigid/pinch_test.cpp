@@ -141,10 +141,9 @@ TEST(Pinch, OpenJawsScoopThreadOffAPlaneAndGraspIt) {
 }
 
 // Two weightless 3 cm threads along x across open jaws (0.6 rad, along y, opening along z), 3 and
-// 7 mm behind their tip in the plane between them, the jaws told to close. They hold the nearer
-// to their middle axis (a tie: the first thread) and squeeze the other between them with no
-// room: the lower jaw passes through it. Before, the two jaws answered it with 7.2 kN in one
-// step and broke it (a knot probe of 2026-12-24 met 20 kN and six breaks in one step).
+// 7 mm behind their tip on the jaws' middle axis, the jaws told to close. They hold one (the one
+// 7 mm in) and squeeze the other between them with no room: the lower jaw passes through it.
+// Before, the jaws pressed it with 9.7 MN in one step.
 TEST(Pinch, JawsClosingOnThreadTheyDoNotHoldLetItThrough) {
   World world(test::weightlessWorld());
   InstrumentDef def;
