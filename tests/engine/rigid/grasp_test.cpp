@@ -134,11 +134,13 @@ TEST(Grasp, ThreadComingBackAcrossTheHoldingJawsCollidesWithThem) {
   // Contacts of the stretch coming back with the jaws, between them (|x|, |z| < jawRadius), in
   // the steps after the grasp.
   int between = 0;
+  int crushing = 0;      // steps with more than 10 N on the jaws
   Real closedForce = 0;  // on the jaws once they are closed
   while (world.time() < 0.1) {
     const StepReport r = world.step();
     ASSERT_EQ(r.nanCount, 0);
     ASSERT_FALSE(r.solverFailed);
+    crushing += world.instrument(driver).contactForce > 10;
     if (world.instrument(driver).pose.jaw == 0)
       closedForce = std::max(closedForce, world.instrument(driver).contactForce);
     if (!world.instrument(driver).grasp.active()) continue;
@@ -163,12 +165,15 @@ TEST(Grasp, ThreadComingBackAcrossTheHoldingJawsCollidesWithThem) {
     lower = std::min(lower, std::hypot(x.x(), x.z() + geometry.jawRadius) - geometry.jawRadius - r);
   }
   std::printf("thread back across the holding jaws: %d contacts between them; its nearest node %.2e m from the "
-              "upper jaw, %.2e m from the lower; closed jaws' force at most %.2e N\n", between, upper, lower,
-              closedForce);
+              "upper jaw, %.2e m from the lower; closed jaws' force at most %.2e N; %d steps over 10 N\n", between,
+              upper, lower, closedForce, crushing);
   EXPECT_GT(upper, -0.1 * r);
   // Through the lower jaw by its width and what it keeps off the upper: measured -2.2 r.
   EXPECT_GT(lower, -2.5 * r);
   EXPECT_LT(closedForce, 0.01);  // measured 1.8e-3 N
+  // One step still reads 0.93 MN as the stretch first meets both jaws (not mended: README,
+  // Pinches); without the pinch between the jaws the next read 1.2 MN too.
+  EXPECT_LE(crushing, 1);
 }
 
 // A thread clamped at one end, grasped at the other and pulled straight away at 0.5 m/s: it
