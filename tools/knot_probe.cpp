@@ -12,8 +12,9 @@
 // knot as read every 0.25 s (class, throws with hand, D for double, and turns; tightness in thread
 // radii, ring distance, ring linking, loops, tension now and the peak since the last line,
 // contact force on each instrument, the deepest overlaps of strands and of the thread in a shape
-// and the most substeps of a step since the last line), the exercise's events, the outcome,
-// every thread node and the instruments' poses. With a box (centre CX CY CZ, half size HALF [m])
+// and the most substeps of a step since the last line), the exercise's events, each step in
+// numerical trouble (which kind, its substeps and peak tension), each break and each grasp,
+// release, drop and cut as it happens, the outcome, every thread node and the instruments' poses. With a box (centre CX CY CZ, half size HALF [m])
 // it renders it from above, the front and the side at each T and at END, to OUT.T.top.png and
 // so on. SCRIPT must have BASE's keyframes up to FORK_TIME (a spline also reads the keys after
 // them: fork at the last key two scripts share but one). Children run side by side; "quit" waits

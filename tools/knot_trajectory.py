@@ -244,7 +244,7 @@ def second_throw_wrap():
     tip = (0.0299, -0.0178, 0.126)   # over the tail 30 mm from the knot, 1.5 mm beyond it
     # the needle sits 4 mm behind the right's tip, the swage 4 mm behind the left's
     centre = (tip[0], tip[1] + 0.008, tip[2])
-    knot = (-0.0030, 0.0012, 0.0953)
+    knot = (-0.0030, 0.0012, 0.0953)   # where the tightened throw's knot lies (README)
     grip, lead, period = 0.023, 0.6, 5.0
 
     def right_pose(a):

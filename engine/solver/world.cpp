@@ -190,6 +190,7 @@ int World::dropPinchedContacts(Real h) {
   // thread on that surface, and they stay gone until the two are clear of each other (once past
   // the centreline they would push the thread on through the surface). Jaws closing on thread
   // they do not hold squeeze it between them alike (9.7 MN in one step: pinch_test.cpp).
+  // buildCollisionShapes puts each instrument's kInstrumentShapes parts after the static shapes.
   const int firstInstrumentShape = static_cast<int>(shapes_.size());
   const auto rank = [this, firstInstrumentShape](int shape) {
     if (shapeOwner_[shape] >= 0)
