@@ -29,7 +29,7 @@ runs between the open jaws, so they leave it sideways along +y (lifted or moved 
 drag it, and the tail is pulled back out through the wraps), rise, turn to point down across the
 tail and take it 3.75 mm from its end. Both legs are then pulled apart along x, low over the
 dome, in three 3 s stages; the knot slides down onto the eyelets (34 thread radii after the
-second) and closes on them: tight, 13.5 radii, 0.7 mm from the ring, under 11.2 N at most
+second) and closes on them: tight, 13.5 radii, 0.7 mm from the ring, under 11.7 N at most
 (rupture 17.4 N; tests/exercises/frs_dome_knot/tightened_throw_test.cpp).
 
 The tails cut goes on from the tightened throw's end: the scissors come down across the tail 6 mm

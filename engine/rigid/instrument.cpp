@@ -121,7 +121,11 @@ JawCapture captureBetweenJaws(const InstrumentDef& def, const InstrumentPose& po
         best.segment = i;
         best.u = cp.u;
         best.distance = cp.distance;
-        best.anchor = Vec3(-L + cp.v * L, 0, 0);
+        // Held where it lies across the jaws' width: the closing faces move it only along their
+        // opening direction (z). Drawn in sideways to the axis, thread lying in the groove along
+        // the jaws' flank (a wrap round them) was pulled into the jaws against its own contacts.
+        const Vec3 local = R.transpose() * (contactCurve(t, i, polyline).position(cp.u) - pose.tip);
+        best.anchor = Vec3(-L + cp.v * L, local.y(), 0);
       }
     }
   }

@@ -59,7 +59,8 @@ InstrumentPose interpolatePose(const InstrumentPose& a, const InstrumentPose& b,
 InstrumentShapes instrumentShapes(const InstrumentDef& def, const InstrumentPose& pose, const InstrumentPose& next,
                                   Real h);
 
-// The point between the jaws the thread is held at: on the jaws' middle axis, in the local frame.
+// The point between the jaws the thread is held at: in the plane between them (z = 0), where the
+// thread crosses it across their width, in the local frame.
 struct JawCapture {
   int thread = -1;  ///< -1: no thread within the jaws
   int segment = 0;

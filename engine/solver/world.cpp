@@ -272,28 +272,46 @@ void World::dropHeldContacts() {
   // stretch of thread that runs through it from the grasped point. Thread that comes back into
   // the region (a wrap round the closed jaws crossing the groove between them) is not held there
   // and collides with the jaws.
-  // Within the closed jaws' length and width, and `depth` jaw radii of the plane between them.
-  auto inJaws = [](const InstrumentState& s, const Vec3& p, Real depth = 1) {
+  // Within the closed jaws' length, `width` jaw radii of their axis across them and `depth` jaw
+  // radii of the plane between them.
+  auto inJaws = [](const InstrumentState& s, const Vec3& p, Real depth = 1, Real width = 1) {
     const Vec3 local = s.pose.orientation.conjugate() * (p - s.pose.tip);
     const InstrumentGeometry& g = s.def.geometry;
     return local.x() > -g.jawLength - g.jawRadius && local.x() < g.jawRadius &&
-           std::abs(local.z()) < depth * g.jawRadius && std::abs(local.y()) < g.jawRadius;
+           std::abs(local.z()) < depth * g.jawRadius && std::abs(local.y()) < width * g.jawRadius;
   };
-  std::map<int, std::pair<int, int>> heldSegments;  // instrument id -> first and last segment
-  for (const auto& [id, s] : instruments_) {
-    if (!s.grasp.active()) continue;
+  // The held stretch is shielded by the jaws: any other shape reaches it only through them, and
+  // jaws pressed into the dome (instruments feel it only as a penalty, Instruments) carry the
+  // thread they hold in with them. Shielded as far again beyond the jaws' width as the thread
+  // leaves them in their plane (the jaw-plane rows' points, a jaw radius along it) and bends out.
+  // Kept, the dome's contacts and the grasp's rows asked what no motion gives: 20 kN in one step
+  // on thread the jaws took 47 um above the dome and held 0.1 mm lower, their straight axis under
+  // its curve (README, "Not done yet"); jaws holding thread
+  // pressed 0.6 mm into a plane broke it when shielded only across their width
+  // (Pinch.JawsHoldingThreadPressedIntoThePlaneCarryItIn).
+  constexpr Real kShieldWidth = 2;
+  using Stretch = std::pair<int, int>;  // first and last segment
+  auto stretchFrom = [&](const InstrumentState& s, Real width) {
     const auto& nodes = threads_[s.grasp.thread].nodes();
     int first = s.grasp.segment, last = s.grasp.segment;
-    while (first > 0 && inJaws(s, nodes[first].x)) --first;
-    while (last + 2 < static_cast<int>(nodes.size()) && inJaws(s, nodes[last + 1].x)) ++last;
-    heldSegments[id] = {first, last};
-  }
+    while (first > 0 && inJaws(s, nodes[first].x, 1, width)) --first;
+    while (last + 2 < static_cast<int>(nodes.size()) && inJaws(s, nodes[last + 1].x, 1, width)) ++last;
+    return Stretch{first, last};
+  };
+  std::map<int, std::pair<Stretch, Stretch>> stretches;  // instrument id -> held, shielded
+  for (const auto& [id, s] : instruments_)
+    if (s.grasp.active()) stretches[id] = {stretchFrom(s, 1), stretchFrom(s, kShieldWidth)};
   auto held = [&](const Contact& c) {
-    if (c.threadThread() || shapeOwner_[c.shape] < 0) return false;
-    const InstrumentState& s = instruments_.at(shapeOwner_[c.shape]);
-    if (!s.grasp.active() || s.grasp.thread != c.a.thread) return false;
-    const auto [first, last] = heldSegments.at(shapeOwner_[c.shape]);
-    return c.a.segment >= first && c.a.segment <= last && inJaws(s, c.pointA);
+    if (c.threadThread()) return false;
+    for (const auto& [id, both] : stretches) {
+      const InstrumentState& s = instruments_.at(id);
+      const bool own = shapeOwner_[c.shape] == id;
+      const Stretch& range = own ? both.first : both.second;
+      if (s.grasp.thread == c.a.thread && c.a.segment >= range.first && c.a.segment <= range.second &&
+          inJaws(s, c.pointA, 1, own ? 1 : kShieldWidth))
+        return true;
+    }
+    return false;
   };
   // Inside scissor blades closed below the cutting angle (within their length and width, and three
   // jaw radii of the plane between them: both blades whole, their axes at most 1.75 radii out):

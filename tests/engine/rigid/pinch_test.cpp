@@ -5,6 +5,9 @@
 // broke (17.4 N).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "tests/engine/rigid/instrument_fixtures.h"
 
 namespace engine {
@@ -138,6 +141,71 @@ TEST(Pinch, OpenJawsScoopThreadOffAPlaneAndGraspIt) {
   // The jaws rose 3.2 mm from where they closed (tip at r, then 3.25 mm): so did the thread.
   EXPECT_GT(held.z() - r, 3e-3);
   EXPECT_LT((held - test::anchorPoint(s)).norm(), 0.1 * r);
+}
+
+// Jaws holding the thread pressed into the surface it lies on: scooped and grasped as above,
+// then lowered until the held point is `depth` into the plane, held there and raised clear.
+// Kinematic jaws go where they are told (the dome only shows them as an overlap), so the held
+// stretch goes in with them: thread between closed jaws is reached only through them.
+struct Pressed {
+  Real deepest = 1, graspError = 0, tension = 0, raised = 0;  // [m], [m], [N], [m]
+};
+Pressed pressHeldThreadInto(Real depth) {
+  ThreadUnderJaws scene(0.2);
+  World& world = scene.world;
+  const Real r = scene.r;
+  InstrumentPose target = scene.def.pose;
+  target.tip.z() = r;
+  Pressed out;
+  for (int s = 0; s < 450; ++s) {
+    if (s == 100) target.jaw = 0;
+    if (s == 150) target.tip.z() = r - depth;
+    if (s == 300) target.tip.z() = r + 3.25e-3;
+    world.setInstrumentTarget(scene.driver, target);
+    const StepReport rep = world.step();
+    EXPECT_EQ(rep.nanCount, 0);
+    EXPECT_FALSE(rep.diverged) << "at " << world.time() << " s";
+    EXPECT_EQ(rep.breaks, 0) << "at " << world.time() << " s";
+    const InstrumentState& st = world.instrument(scene.driver);
+    if (s < 150 || !st.grasp.active()) continue;
+    out.tension = std::max(out.tension, rep.maxTension);
+    out.graspError = std::max(out.graspError, rep.maxGraspError);
+    out.deepest = std::min(out.deepest, test::threadPoint(world.threads()[0], st.grasp.segment, st.grasp.u).z() - r);
+  }
+  const InstrumentState& s = world.instrument(scene.driver);
+  EXPECT_TRUE(s.grasp.active());
+  out.raised = test::threadPoint(world.threads()[0], s.grasp.segment, s.grasp.u).z() - r;
+  std::printf("pressed %.1f mm in: held point down to %.2f r, grasp error up to %.2f r, tension up to %.3g N; "
+              "raised %.2f r\n",
+              depth * 1e3, -out.deepest / r, out.graspError / r, out.tension, out.raised / r);
+  return out;
+}
+
+// 0.3 mm (2 thread radii): about what jaws closing on thread on the dome leave, their straight
+// axis under its curve. Before, the thread broke in the first step down, and shielded only across
+// the jaws' width it was held 0.8 r off the jaws at 4.2 N. Now it is carried in and held within
+// the contacts' allowance (0.1 r; measured 0.03 r) at 0.31 N (measured: the rod bent down by
+// 0.3 mm off the plane at the jaws' edge; bounded here at twice that).
+TEST(Pinch, JawsHoldingThreadPressedIntoThePlaneCarryItIn) {
+  const Real r = 0.5 * test::vicryl30().collisionDiameter;
+  const Pressed p = pressHeldThreadInto(0.3e-3);
+  EXPECT_LT(p.deepest, -0.9 * 0.3e-3);
+  EXPECT_LT(p.graspError, 0.1 * r);
+  EXPECT_LT(p.tension, 0.62);
+  EXPECT_GT(p.raised, 3e-3);
+}
+
+// 1 mm (6.7 radii, a jaw's whole radius): the rod cannot follow the jaws down off a rigid floor
+// within their shield, so it bends hard (measured 6.95 N), but it is held (within 0.2 r; measured
+// 0.16 r) and does not break (rupture 17.4 N). Shielded only across the jaws' width it broke
+// at 0.6 mm.
+TEST(Pinch, JawsHoldingThreadPressedAJawRadiusIntoThePlaneDoNotBreakIt) {
+  const Real r = 0.5 * test::vicryl30().collisionDiameter;
+  const Pressed p = pressHeldThreadInto(1e-3);
+  EXPECT_LT(p.deepest, -0.9e-3);
+  EXPECT_LT(p.graspError, 0.2 * r);
+  EXPECT_LT(p.tension, test::vicryl30().ruptureForce);
+  EXPECT_GT(p.raised, 3e-3);
 }
 
 // Two weightless 3 cm threads along x across open jaws (0.6 rad, along y, opening along z), 3 and
