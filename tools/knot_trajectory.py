@@ -39,9 +39,9 @@ knot on the other side. The task's knot is not tied yet, so the exercise counts 
 faults (tests/exercises/frs_dome_knot/tightened_throw_test.cpp plays this script).
 
 The air knot goes on from the tightened throw's re-take, at 240 segments, but pulls both legs
-apart and up (two 3 s stages) instead of low along the dome: the knot is lifted 14 mm above the
-ring and closes there before the loop through the eyelets draws it down (14.3 thread radii,
-11.6 mm from the ring, 10.7 N at most; tests/exercises/frs_dome_knot/air_knot_test.cpp).
+apart and up (stages of 3 and 4 s) instead of low along the dome: the knot is lifted 14 mm above
+the ring and closes there before the loop through the eyelets draws it down (14.5 thread radii,
+11.5 mm from the ring, 10.8 N at most; tests/exercises/frs_dome_knot/air_knot_test.cpp).
 
 The knot recogniser reads the throw from the thread as it forms; each script is run at the
 segments its file's header gives (120, or 240 to tighten: at 120 a knot drawn tight passes
@@ -308,11 +308,12 @@ def cut_tails():
 
 
 def air_knot():
-    # 8. the legs pulled apart and up, in two 3 s stages: the knot closes where it is, above the
-    #    eyelets, before the loop through them has drawn it down
+    # 8. the legs pulled apart and up, in stages of 3 and 4 s: the knot closes where it is, above
+    #    the eyelets, before the loop through them has drawn it down (the second stage in 3 s, the
+    #    knot closed and then read 24 r to the end)
     return pulled(retaken_throw(), [
         (3.0, (0.035, 0.005, 0.115), (-0.040, 0.007, 0.135)),
-        (3.0, (0.046, 0.005, 0.126), (-0.056, 0.007, 0.141))], hold=1.5)
+        (4.0, (0.046, 0.005, 0.126), (-0.056, 0.007, 0.141))], hold=1.5)
 
 
 # name: (tracks, what they do, the thread's segments they run at)

@@ -71,10 +71,10 @@ keyframes:
   - {time: 26.450, instrument: left_driver, position: [0.01720, 0.00270, 0.08950], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
   - {time: 29.450, instrument: left_driver, position: [0.03500, 0.00500, 0.11500], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
   - {time: 29.500, instrument: left_driver, position: [0.03500, 0.00500, 0.11500], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
-  - {time: 32.500, instrument: left_driver, position: [0.04600, 0.00500, 0.12600], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
-  - {time: 32.550, instrument: left_driver, position: [0.04600, 0.00500, 0.12600], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
-  - {time: 34.000, instrument: left_driver, position: [0.04600, 0.00500, 0.12600], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
-  - {time: 34.050, instrument: left_driver, position: [0.04600, 0.00500, 0.12600], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
+  - {time: 33.500, instrument: left_driver, position: [0.04600, 0.00500, 0.12600], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
+  - {time: 33.550, instrument: left_driver, position: [0.04600, 0.00500, 0.12600], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
+  - {time: 35.000, instrument: left_driver, position: [0.04600, 0.00500, 0.12600], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
+  - {time: 35.050, instrument: left_driver, position: [0.04600, 0.00500, 0.12600], orientation: {quaternion: [0.670226, 0.225382, 0.670226, -0.225382]}, jaw: 0.00}
   - {time: 0.000, instrument: right_driver, position: [0.08200, 0.00700, 0.10500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
   - {time: 0.500, instrument: right_driver, position: [0.08200, 0.00700, 0.08930], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
   - {time: 0.550, instrument: right_driver, position: [0.08200, 0.00700, 0.08930], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.60}
@@ -104,14 +104,14 @@ keyframes:
   - {time: 26.450, instrument: right_driver, position: [-0.01500, 0.00700, 0.13700], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 29.450, instrument: right_driver, position: [-0.04000, 0.00700, 0.13500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 29.500, instrument: right_driver, position: [-0.04000, 0.00700, 0.13500], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
-  - {time: 32.500, instrument: right_driver, position: [-0.05600, 0.00700, 0.14100], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
-  - {time: 32.550, instrument: right_driver, position: [-0.05600, 0.00700, 0.14100], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
-  - {time: 34.000, instrument: right_driver, position: [-0.05600, 0.00700, 0.14100], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
-  - {time: 34.050, instrument: right_driver, position: [-0.05600, 0.00700, 0.14100], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 33.500, instrument: right_driver, position: [-0.05600, 0.00700, 0.14100], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 33.550, instrument: right_driver, position: [-0.05600, 0.00700, 0.14100], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 35.000, instrument: right_driver, position: [-0.05600, 0.00700, 0.14100], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
+  - {time: 35.050, instrument: right_driver, position: [-0.05600, 0.00700, 0.14100], orientation: {quaternion: [0.707107, 0.000000, 0.707107, 0.000000]}, jaw: 0.00}
   - {time: 0.000, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
   - {time: 16.800, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
   - {time: 16.850, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
   - {time: 19.500, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
   - {time: 19.550, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
-  - {time: 34.000, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
-  - {time: 34.050, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
+  - {time: 35.000, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}
+  - {time: 35.050, instrument: scissors, position: [0.00000, -0.05000, 0.15000], orientation: {quaternion: [0.500000, 0.500000, 0.500000, -0.500000]}, jaw: 0.60}

@@ -120,8 +120,18 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
   }
 
   // Tight: the accepted knot drawn together; seated or in the air is judged when it tightens.
+  // A tight knot reads loose once read loose for throwHoldTime on end, as a throw is accepted:
+  // its tightness jumps as the crossings that bound it come and go (14.2 to 24.0 r and back with
+  // nothing moving, README "Exercises"). A knot whose throws are gone is loose at once (that was
+  // held already).
   const double limit = tight_ ? rules_.looseTightness : rules_.maxTightness;
-  const bool tight = !knot_.throws.empty() && knot_.tightness > 0 && knot_.tightness <= limit;
+  const bool readTight = !knot_.throws.empty() && knot_.tightness > 0 && knot_.tightness <= limit;
+  bool tight = readTight;
+  if (tight_ && !readTight && !knot_.throws.empty()) {
+    if (!looseSince_) looseSince_ = t;
+    tight = t - *looseSince_ < rules_.throwHoldTime - 1e-9;
+  }
+  if (tight == readTight || !tight) looseSince_.reset();
   if (tight && !tight_) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "tightness %.1f, %.2f mm from the ring", knot_.tightness, knot_.ringDistance * 1e3);

@@ -52,7 +52,8 @@ struct KnotRules {
   // A knot with another number of throws or class is accepted once it has been read this long on
   // end [s]. In the shipped first throw the throw is missed for up to 4 readings on end (9.10 to
   // 9.25 s) and held from 9.30 to 11.85 s; before its spiral was lowered, for up to 6 (0.25 s).
-  // Twice that longest miss, and short against the seconds a throw takes.
+  // Twice that longest miss, and short against the seconds a throw takes. A tight knot reads
+  // loose once read loose this long on end.
   double throwHoldTime = 0.5;
   int requiredCuts = 2;     ///< both tails
   double timeLimit = 600;   ///< [s]
@@ -124,6 +125,7 @@ class KnotProgress {
   bool threaded_ = false, tight_ = false, airKnot_ = false, tied_ = false;
   std::size_t loopCount_ = 0;      ///< loops counted and still read
   std::optional<double> newLoopsSince_;  ///< [s] since when more than loopCount_ have been read
+  std::optional<double> looseSince_;     ///< [s] since when the tight knot has been read loose
   int loopsFormed_ = 0;
   int cuts_ = 0, tailCuts_ = 0, cutsBeforeTied_ = 0, ruptures_ = 0;
   double completionTime_ = 0;

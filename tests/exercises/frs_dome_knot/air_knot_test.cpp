@@ -16,11 +16,14 @@ namespace {
 // Measured (240 segments, the x86-64-v3 build, targets sampled at the start of each step as the CLI
 // run does): the same first 26.45 s as the tightened throw (tightened_throw_test.cpp), so the same
 // 0.24 r into a shape at 9.84 s. From the re-take the knot reads 282 r, 4.3 mm from the ring; the
-// upward pull lifts it to 14 mm and closes it there: tight (16 r) from about 31.8 s, 14.3 r at the
-// end, 11.6 mm from the ring (the air-knot distance is 10 r, 1.26 mm), 1.33 turns; the tension
-// peaks at 10.7 N (rupture 17.4 N) and is 9.75 N held. Pulled 1 mm less each way in the second
-// stage it stops at 15.0 r (9.5 N), so the tightness bound is the measured number with room for
-// rounding, not for a looser knot. About 6 minutes (Release, one core).
+// upward pull lifts it to 14 mm and closes it there: tight (16 r) from 32.15 s (13.1 mm from the
+// ring), 14.5 r at the end, 11.5 mm from the ring (the air-knot distance is 10 r, 1.26 mm), 1.34
+// turns; the tension peaks at 10.8 N (rupture 17.4 N) and is 9.75 N held. Once tight it reads
+// 24.3 r at 33.0 s, for a moment (KnotRules: loose only if read so for 0.5 s). Before the held
+// thread was shielded from the dome (World::dropHeldContacts) the second stage took 3 s and
+// ended at 14.3 r; with the shield the same 3 s pull closes it to 14.4 r and then reads 24.0 r
+// from 32.5 s to the end. So the tightness bound is the measured number with room for rounding,
+// not for a looser knot. About 6 minutes (Release, one core).
 TEST(FrsDomeKnotAirKnot, TheThrowPulledUpClosesAboveTheRingAndIsScoredAsAnAirKnot) {
   double nearestTight = 1;  // [m] the nearest to the ring a tight knot was read
   test::ScriptedSession session;
@@ -41,16 +44,16 @@ TEST(FrsDomeKnotAirKnot, TheThrowPulledUpClosesAboveTheRingAndIsScoredAsAnAirKno
               "tension max %.3f N; score penalty %.0f\n",
               o.throws.empty() ? 0.0 : o.throws[0].turns, o.tightness, o.ringDistance * 1e3, nearestTight * 1e3,
               static_cast<int>(o.airKnot), m.tensionMax, o.score.airKnot);
-  test::expectLeftHalfKnot(o, 1.33, 0.02);
+  test::expectLeftHalfKnot(o, 1.34, 0.02);
   EXPECT_TRUE(o.tight);
-  EXPECT_NEAR(o.tightness, 14.3, 0.5);
+  EXPECT_NEAR(o.tightness, 14.5, 0.5);
   // Tightened away from the ring, and never drawn down to it: every tight reading at least 8 times
   // the air-knot distance (10 r) from it.
   EXPECT_TRUE(o.airKnot);
-  EXPECT_NEAR(o.ringDistance, 11.6e-3, 0.5e-3);
+  EXPECT_NEAR(o.ringDistance, 11.5e-3, 0.5e-3);
   EXPECT_GT(nearestTight, 8 * 10 * session.radius);
   EXPECT_EQ(o.loops, 0);
-  EXPECT_NEAR(m.tensionMax, 10.7, 0.3);
+  EXPECT_NEAR(m.tensionMax, 10.8, 0.3);
   // The progress says so once, when the knot tightened, and never that it was seated.
   const auto count = [&](KnotEventKind kind) {
     return std::count_if(o.events.begin(), o.events.end(), [&](const KnotEvent& e) { return e.kind == kind; });

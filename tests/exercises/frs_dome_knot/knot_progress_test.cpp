@@ -197,7 +197,8 @@ TEST(KnotProgress, KnotTightenedAwayFromTheRingIsAnAirKnot) {
 }
 
 // A tightened knot whose readings hover about the limit (16) tightens once; it is loose again
-// only beyond KnotRules::looseTightness (20), and tightens again below 16.
+// only beyond KnotRules::looseTightness (20), read for the hold time (0.5 s) on end, and
+// tightens again below 16.
 TEST(KnotProgress, TightnessHoveringAtTheLimitTightensOnce) {
   const KnotScene s = setup(tightKnot(kSurgeons));
   KnotProgress p;
@@ -215,14 +216,38 @@ TEST(KnotProgress, TightnessHoveringAtTheLimitTightensOnce) {
   EXPECT_EQ(count(all, KnotEventKind::Seated), 1);
   o.knot.tightness = 20.1;
   hold(p, o, t + kPeriod, t + 0.5);
+  EXPECT_TRUE(p.tight());  // read loose for 0.45 s
+  hold(p, o, t + 0.55, t + 0.55);
   EXPECT_FALSE(p.tight());
   EXPECT_EQ(p.phase(), KnotPhase::Throwing);
   o.knot.tightness = 16.5;
-  hold(p, o, t + 0.55, t + 1.0);
+  hold(p, o, t + 0.6, t + 1.0);
   EXPECT_FALSE(p.tight());
   o.knot.tightness = 15.0;
   EXPECT_EQ(count(hold(p, o, t + 1.05, t + 1.5), KnotEventKind::Tightened), 1);
   EXPECT_TRUE(p.tight());
+}
+
+// The tightness of a closed throw jumps as the crossings that bound it come and go (14.2 to
+// 24.0 r and back with nothing moving, in a probe of the instrument tie): a tight knot read loose
+// for less than the hold time, again and again, stays tight and tightens once.
+TEST(KnotProgress, TightKnotReadLooseForMomentsStaysTight) {
+  const KnotScene s = setup(tightKnot(kSurgeons));
+  KnotProgress p;
+  KnotObservation o = observe(s, 1.0);
+  std::vector<KnotEvent> all = hold(p, o, 1.0, 2.0);
+  ASSERT_TRUE(p.tight());
+  double t = 2.0;
+  for (int k = 0; k < 5; ++k) {
+    o.knot.tightness = 24.0;
+    for (const KnotEvent& e : hold(p, o, t + kPeriod, t + 0.45)) all.push_back(e);  // 9 readings, 0.4 s
+    EXPECT_TRUE(p.tight()) << k;
+    o.knot.tightness = 14.2;
+    for (const KnotEvent& e : hold(p, o, t + 0.5, t + 0.6)) all.push_back(e);
+    t += 0.6;
+  }
+  EXPECT_EQ(count(all, KnotEventKind::Tightened), 1);
+  EXPECT_EQ(p.phase(), KnotPhase::Tied);
 }
 
 // A curl that stays is a loop once it has been read for a second (KnotRules::loopHoldTime).
