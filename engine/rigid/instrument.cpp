@@ -122,8 +122,8 @@ JawCapture captureBetweenJaws(const InstrumentDef& def, const InstrumentPose& po
         best.u = cp.u;
         best.distance = cp.distance;
         // Held where it lies across the jaws' width: the closing faces move it only along their
-        // opening direction (z). Drawn in sideways to the axis, thread lying in the groove along
-        // the jaws' flank (a wrap round them) was pulled into the jaws against its own contacts.
+        // opening direction (z). Drawn onto the axis, it jumped sideways by up to a jaw radius in
+        // the grasp's first step.
         const Vec3 local = R.transpose() * (contactCurve(t, i, polyline).position(cp.u) - pose.tip);
         best.anchor = Vec3(-L + cp.v * L, local.y(), 0);
       }

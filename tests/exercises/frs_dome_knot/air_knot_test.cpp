@@ -19,10 +19,10 @@ namespace {
 // upward pull lifts it to 14 mm and closes it there: tight (16 r) from 32.15 s (13.1 mm from the
 // ring), 14.5 r at the end, 11.5 mm from the ring (the air-knot distance is 10 r, 1.26 mm), 1.34
 // turns; the tension peaks at 10.8 N (rupture 17.4 N) and is 9.75 N held. Once tight it reads
-// 24.3 r at 33.0 s, for a moment (KnotRules: loose only if read so for 0.5 s). Before the held
-// thread was shielded from the dome (World::dropHeldContacts) the second stage took 3 s and
-// ended at 14.3 r; with the shield the same 3 s pull closes it to 14.4 r and then reads 24.0 r
-// from 32.5 s to the end. So the tightness bound is the measured number with room for rounding,
+// 24.3 r at 33.0 s, for a moment (KnotRules: loose only if read so for 0.5 s). Before a grasp kept
+// the thread's offset across the jaws and the held stretch was shielded from the dome
+// (captureBetweenJaws, World::dropHeldContacts), the second stage took 3 s and ended at 14.3 r;
+// since, the same 3 s pull closes it to 14.4 r and then reads 24.0 r from 32.5 s to the end. So the tightness bound is the measured number with room for rounding,
 // not for a looser knot. About 6 minutes (Release, one core).
 TEST(FrsDomeKnotAirKnot, TheThrowPulledUpClosesAboveTheRingAndIsScoredAsAnAirKnot) {
   double nearestTight = 1;  // [m] the nearest to the ring a tight knot was read

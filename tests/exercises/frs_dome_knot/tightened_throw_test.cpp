@@ -24,8 +24,8 @@ namespace {
 // throw. The jaws take the tail again at 26.1 s and the pull draws the knot from 56 thread radii
 // down onto the eyelets (34.1 r at 32.5 s, under 2.5 N), then closes it there: tight (16 r) from
 // 35.1 s, 13.5 r at the end, 0.7 mm from the ring, 1.41 turns, seated, not an air knot; the tension
-// peaks at 11.7 N (rupture 17.4 N: pulled 1 mm further each way it breaks; 11.2 N before the held
-// stretch was shielded from the dome and the eyelets, World::dropHeldContacts) and eases to 8.1 N
+// peaks at 11.7 N (rupture 17.4 N: pulled 1 mm further each way it breaks; 11.2 N before a grasp
+// kept the thread's offset across the jaws, captureBetweenJaws) and eases to 8.1 N
 // held. The strands overlap at most 3.7 um (0.03 r); the thread sinks 29.8 um (0.24 r) into a shape
 // once, at 9.84 s while the tail is wound (into the left driver's shaft, within a step split 6
 // ways; the first throw's spiral at 120 segments sinks 0.10 r), and at most 0.08 r after the
