@@ -196,14 +196,21 @@ TEST(KnotProgress, KnotTightenedAwayFromTheRingIsAnAirKnot) {
   EXPECT_EQ(p.phase(), KnotPhase::Tied);
 }
 
+// A tight surgeon's knot read from 1 to 2 s, tight and seated by then; its events in `all`.
+KnotObservation readTight(KnotProgress& p, std::vector<KnotEvent>& all) {
+  const KnotScene s = setup(tightKnot(kSurgeons));
+  const KnotObservation o = observe(s, 1.0);
+  all = hold(p, o, 1.0, 2.0);
+  return o;
+}
+
 // A tightened knot whose readings hover about the limit (16) tightens once; it is loose again
 // only beyond KnotRules::looseTightness (20), read for the hold time (0.5 s) on end, and
 // tightens again below 16.
 TEST(KnotProgress, TightnessHoveringAtTheLimitTightensOnce) {
-  const KnotScene s = setup(tightKnot(kSurgeons));
   KnotProgress p;
-  KnotObservation o = observe(s, 1.0);
-  std::vector<KnotEvent> all = hold(p, o, 1.0, 2.0);
+  std::vector<KnotEvent> all;
+  KnotObservation o = readTight(p, all);
   ASSERT_TRUE(p.tight());
   double t = 2.0;
   for (const double tightness : {15.8, 16.4, 15.9, 17.5, 19.9, 15.3}) {
@@ -232,10 +239,9 @@ TEST(KnotProgress, TightnessHoveringAtTheLimitTightensOnce) {
 // 24.0 r and back with nothing moving, in a probe of the instrument tie): a tight knot read loose
 // for less than the hold time, again and again, stays tight and tightens once.
 TEST(KnotProgress, TightKnotReadLooseForMomentsStaysTight) {
-  const KnotScene s = setup(tightKnot(kSurgeons));
   KnotProgress p;
-  KnotObservation o = observe(s, 1.0);
-  std::vector<KnotEvent> all = hold(p, o, 1.0, 2.0);
+  std::vector<KnotEvent> all;
+  KnotObservation o = readTight(p, all);
   ASSERT_TRUE(p.tight());
   double t = 2.0;
   for (int k = 0; k < 5; ++k) {
