@@ -196,11 +196,11 @@ TEST(KnotProgress, KnotTightenedAwayFromTheRingIsAnAirKnot) {
   EXPECT_EQ(p.phase(), KnotPhase::Tied);
 }
 
-// A tight surgeon's knot read from 1 to 2 s, tight and seated by then; its events in `all`.
-KnotObservation readTight(KnotProgress& p, std::vector<KnotEvent>& all) {
+// A tight surgeon's knot read from 1 to 2 s, tight and seated by then.
+KnotObservation readTight(KnotProgress& p) {
   const KnotScene s = setup(tightKnot(kSurgeons));
   const KnotObservation o = observe(s, 1.0);
-  all = hold(p, o, 1.0, 2.0);
+  hold(p, o, 1.0, 2.0);
   return o;
 }
 
@@ -209,18 +209,17 @@ KnotObservation readTight(KnotProgress& p, std::vector<KnotEvent>& all) {
 // tightens again below 16.
 TEST(KnotProgress, TightnessHoveringAtTheLimitTightensOnce) {
   KnotProgress p;
-  std::vector<KnotEvent> all;
-  KnotObservation o = readTight(p, all);
+  KnotObservation o = readTight(p);
   ASSERT_TRUE(p.tight());
   double t = 2.0;
   for (const double tightness : {15.8, 16.4, 15.9, 17.5, 19.9, 15.3}) {
     o.knot.tightness = tightness;
-    for (const KnotEvent& e : hold(p, o, t + kPeriod, t + 0.5)) all.push_back(e);
+    hold(p, o, t + kPeriod, t + 0.5);
     t += 0.5;
     EXPECT_TRUE(p.tight()) << tightness;
   }
-  EXPECT_EQ(count(all, KnotEventKind::Tightened), 1);
-  EXPECT_EQ(count(all, KnotEventKind::Seated), 1);
+  EXPECT_EQ(count(p.events(), KnotEventKind::Tightened), 1);
+  EXPECT_EQ(count(p.events(), KnotEventKind::Seated), 1);
   o.knot.tightness = 20.1;
   hold(p, o, t + kPeriod, t + 0.5);
   EXPECT_TRUE(p.tight());  // read loose for 0.45 s
@@ -240,19 +239,18 @@ TEST(KnotProgress, TightnessHoveringAtTheLimitTightensOnce) {
 // for less than the hold time, again and again, stays tight and tightens once.
 TEST(KnotProgress, TightKnotReadLooseForMomentsStaysTight) {
   KnotProgress p;
-  std::vector<KnotEvent> all;
-  KnotObservation o = readTight(p, all);
+  KnotObservation o = readTight(p);
   ASSERT_TRUE(p.tight());
   double t = 2.0;
   for (int k = 0; k < 5; ++k) {
     o.knot.tightness = 24.0;
-    for (const KnotEvent& e : hold(p, o, t + kPeriod, t + 0.45)) all.push_back(e);  // 9 readings, 0.4 s
+    hold(p, o, t + kPeriod, t + 0.45);  // 9 readings, 0.4 s
     EXPECT_TRUE(p.tight()) << k;
     o.knot.tightness = 14.2;
-    for (const KnotEvent& e : hold(p, o, t + 0.5, t + 0.6)) all.push_back(e);
+    hold(p, o, t + 0.5, t + 0.6);
     t += 0.6;
   }
-  EXPECT_EQ(count(all, KnotEventKind::Tightened), 1);
+  EXPECT_EQ(count(p.events(), KnotEventKind::Tightened), 1);
   EXPECT_EQ(p.phase(), KnotPhase::Tied);
 }
 
