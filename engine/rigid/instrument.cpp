@@ -53,6 +53,7 @@ std::string validateInstrumentDef(const InstrumentDef& d) {
     return "instrument grasp angle must lie between 0 and the largest jaw angle";
   if (!(d.maxSpeed > 0) || !(d.maxAngularSpeed > 0) || !(d.maxJawSpeed > 0))
     return "instrument speed limits must be positive";
+  if (!(d.maxJawTorque > 0)) return "instrument jaw torque must be positive";
   if (!(d.friction >= 0)) return "instrument friction must be non-negative";
   if (!d.pose.tip.allFinite() || !(std::abs(d.pose.orientation.norm() - 1) < 1e-6))
     return "instrument pose must be finite with a unit quaternion";
@@ -98,6 +99,15 @@ InstrumentShapes instrumentShapes(const InstrumentDef& def, const InstrumentPose
     }
   }
   return out;
+}
+
+Vec3 jawOpeningRate(const InstrumentDef& def, const InstrumentPose& pose, int part, const Vec3& point) {
+  if (part == 0) return Vec3::Zero();
+  // localCapsules: the upper jaw turns by +angle/2 about -y through its hinge, the lower by -angle/2.
+  const Real side = part == 1 ? 1 : -1;
+  const Vec3 hinge(-def.geometry.jawLength, 0, side * def.geometry.jawRadius);
+  const Vec3 local = pose.orientation.conjugate() * (point - pose.tip);
+  return pose.orientation * Vec3(0, -0.5 * side, 0).cross(local - hinge);
 }
 
 JawCapture captureBetweenJaws(const InstrumentDef& def, const InstrumentPose& pose, const std::vector<Thread>& threads,

@@ -40,6 +40,11 @@ struct InstrumentDef {
   Real maxSpeed = 0.5;           ///< fastest tip motion towards the target [m/s]
   Real maxAngularSpeed = 10.0;   ///< fastest turn towards the target [rad/s]
   Real maxJawSpeed = 10.0;       ///< fastest jaw motion [rad/s]
+  // The most the drive opens the jaws against: the moment about the jaw angle, a force at each
+  // tip times the jaw length (0.02: 2 N at the tips of 10 mm jaws). Grip forces measured at the
+  // da Vinci's tips run from 2.26 N (double fenestrated grasper) to 39.9 N (clip applier)
+  // (Journal of Endourology 25:523, 2011); the opening force is taken as the weakest of them.
+  Real maxJawTorque = 0.02;      ///< [N m]
   Real friction = 0.3;           ///< Coulomb coefficient against the thread
 };
 
@@ -58,6 +63,11 @@ InstrumentPose interpolatePose(const InstrumentPose& a, const InstrumentPose& b,
 // rest). Each capsule's velocity is its own rigid motion, so an opening jaw moves its surface.
 InstrumentShapes instrumentShapes(const InstrumentDef& def, const InstrumentPose& pose, const InstrumentPose& next,
                                   Real h);
+
+// How fast a point on part `part` (0 shaft, 1 upper jaw, 2 lower jaw) at world `point` moves per
+// radian of jaw opening: each jaw turns half the angle about its hinge [m/rad]. An impulse on the
+// thread dotted with it is the moment the drive exerts.
+Vec3 jawOpeningRate(const InstrumentDef& def, const InstrumentPose& pose, int part, const Vec3& point);
 
 // The point between the jaws the thread is held at: in the plane between them (z = 0), where the
 // thread crosses it across their width, in the local frame.
@@ -110,6 +120,7 @@ struct InstrumentState {
   Vec3 graspImpulse = Vec3::Zero();  ///< attachment impulse on the thread in this step [N s]
   Real contactForce = 0;   ///< contactImpulse / h of the last step, for the force cue [N]
   Real graspForce = 0;     ///< |graspImpulse| / h of the last step [N]
+  Real jawLoad = 0;  ///< the thread's moment against opening the jaws, times h, in the last solve [N m s]
 };
 
 }  // namespace engine

@@ -583,8 +583,12 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
     const auto [t1, t2] = contactTangents(c);
     const Vec3 impulse = c.impulse(0) * c.normal + c.impulse(1) * t1 + c.impulse(2) * t2;
     warm[c.key()] = impulse;
-    if (!c.threadThread() && shapeOwner_[c.shape] >= 0)
-      instruments_.at(shapeOwner_[c.shape]).contactImpulse += std::abs(c.impulse(0));
+    if (!c.threadThread() && shapeOwner_[c.shape] >= 0) {
+      InstrumentState& owner = instruments_.at(shapeOwner_[c.shape]);
+      owner.contactImpulse += std::abs(c.impulse(0));
+      const int part = (c.shape - static_cast<int>(shapes_.size())) % kInstrumentShapes;
+      owner.jawLoad += impulse.dot(jawOpeningRate(owner.def, owner.pose, part, c.pointB));
+    }
     for (MountedShape& m : mounts_)
       if (!c.threadThread() && c.shape == m.shape) m.impulse -= impulse;  // the thread's, reversed
     r += 3;
@@ -669,8 +673,21 @@ StepReport World::advance(Real h, int depth) {
   constexpr Real kMaxTurn = 0.3;  // turn of a node's axis or of a segment's chord in one step [rad]
   WorldDef def = def_;
   def.timeStep = h;
-  const Snapshot before = snapshot();
+  Snapshot before = snapshot();
   StepReport report = stepOnce(def, before);
+  // Kinematic jaws opening inside a tight wrap ask the inextensible thread to lengthen round
+  // them (18.3 kN on the jaws in one step of an instrument tie, and the thread broke): jaws whose
+  // drive cannot open against the thread stay where they are for the rest of the step.
+  if (const std::vector<int> stalled = stalledJaws(before, h); !stalled.empty()) {
+    restore(before);
+    for (int id : stalled) {
+      InstrumentState& s = instruments_.at(id);
+      s.goal.jaw = s.pose.jaw;
+    }
+    before = snapshot();
+    report = stepOnce(def, before);
+    report.stalledJaws = static_cast<int>(stalled.size());
+  }
   auto keep = [this](StepReport& r) {
     breakThreads(r);
     return r;
@@ -715,6 +732,15 @@ StepReport World::advance(Real h, int depth) {
   return merge(a, b);
 }
 
+std::vector<int> World::stalledJaws(const Snapshot& before, Real h) const {
+  std::vector<int> out;
+  for (const auto& [id, s] : instruments_) {
+    const bool opened = s.pose.jaw > before.instruments.at(id).pose.jaw;
+    if (opened && s.jawLoad > s.def.maxJawTorque * h) out.push_back(id);
+  }
+  return out;
+}
+
 StepReport World::merge(const StepReport& a, const StepReport& b) {
   StepReport r = b;
   r.maxElongation = std::max(a.maxElongation, b.maxElongation);
@@ -732,11 +758,13 @@ StepReport World::merge(const StepReport& a, const StepReport& b) {
   r.substeps = a.substeps + b.substeps;
   r.maxGraspError = std::max(a.maxGraspError, b.maxGraspError);
   r.pinched = std::max(a.pinched, b.pinched);
+  r.stalledJaws = std::max(a.stalledJaws, b.stalledJaws);
   return r;
 }
 
 StepReport World::stepOnce(const WorldDef& def, const Snapshot& before) {
   StepReport report;
+  for (auto& [id, s] : instruments_) s.jawLoad = 0;
   const int K = static_cast<int>(threads_.size());
   solvers_.resize(K);
   prepared_.assign(K, 0);

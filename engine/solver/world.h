@@ -116,6 +116,9 @@ class World {
   // One step of length def.timeStep; a thread whose step is not finite gets its nodes back from
   // `before`.
   StepReport stepOnce(const WorldDef& def, const Snapshot& before);
+  // The instruments whose jaws opened in the step just taken from `before` against a thread
+  // pushing back with more than their drive's moment (InstrumentDef::maxJawTorque).
+  std::vector<int> stalledJaws(const Snapshot& before, Real h) const;
   static StepReport merge(const StepReport& a, const StepReport& b);
   void buildRows(Real h);
   std::pair<Vec3, Vec3> contactTangents(const Contact& c) const;

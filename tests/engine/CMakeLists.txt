@@ -22,7 +22,7 @@ add_subdirectory(scene)
 suturesim_test(engine_rigid_test
   SOURCES rigid/grasp_test.cpp rigid/release_test.cpp rigid/jaw_wrap_test.cpp rigid/cut_test.cpp
           rigid/moving_contact_test.cpp rigid/instrument_test.cpp rigid/needle_test.cpp
-          rigid/instrument_collision_test.cpp rigid/pinch_test.cpp
+          rigid/instrument_collision_test.cpp rigid/pinch_test.cpp rigid/jaw_torque_test.cpp
   LIBS suturesim_engine)
 suturesim_test(engine_xpbd_test
   SOURCES xpbd/cosserat_rod_test.cpp
