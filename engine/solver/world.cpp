@@ -210,8 +210,10 @@ int World::dropPinchedContacts(Real h) {
   };
   // The gap to the higher-ranked surfaces at a yielding contact's thread point, less what they
   // and the yielding surface close in the step; `facing`: only the surfaces that face it (from
-  // the others the thread squeezes out sideways).
-  const auto room = [&](const Contact& yielding, bool facing) {
+  // the others the thread squeezes out sideways); `open`: overlaps count as no gap, for what the
+  // rows can give (an overlapping contact may go no deeper, but need not come out in the step).
+  const auto open = [](bool only, Real gap) { return only ? std::max<Real>(0, gap) : gap; };
+  const auto room = [&](const Contact& yielding, bool facing, bool opened = false) {
     const Real r = radius(yielding);
     Real least = std::numeric_limits<Real>::infinity();
     for (const Contact& c : contacts_) {
@@ -221,12 +223,45 @@ int World::dropPinchedContacts(Real h) {
           c.triangle < 0 ? other.closest(yielding.pointA) : other.closestOnTriangle(c.triangle, yielding.pointA);
       if (facing && sp.normal.dot(yielding.normal) > -std::sqrt(0.5)) continue;
       const Real otherClosing = h * std::max<Real>(0, other.velocityAt(sp.point).dot(sp.normal));
-      least = std::min(least, sp.distance - r - def_.contact.tolerance - otherClosing);
+      least = std::min(least, open(opened, sp.distance - r - def_.contact.tolerance) - otherClosing);
+    }
+    return least - closing(yielding);
+  };
+  // A strand pressed onto another strand that lies on a higher-ranked surface (a wrap under a
+  // driver's jaw onto the tail on the dome) has no more room: the gap between the two strands
+  // and the lower one's room on that surface, less what the yielding surface closes.
+  const auto stackedRoom = [&](const Contact& yielding, bool opened = false) {
+    Real least = std::numeric_limits<Real>::infinity();
+    for (const Contact& c : contacts_) {
+      if (!c.threadThread()) continue;
+      // The yielding thread point as c's a or b; n from the other strand towards it.
+      const bool isA = c.a.thread == yielding.a.thread && std::abs(c.a.segment - yielding.a.segment) <= 1;
+      const bool isB = c.b.thread == yielding.a.thread && std::abs(c.b.segment - yielding.a.segment) <= 1;
+      if (!isA && !isB) continue;
+      const CurveLocation& under = isA ? c.b : c.a;
+      const Vec3& underPoint = isA ? c.pointB : c.pointA;
+      const Vec3 n = isA ? c.normal : Vec3(-c.normal);
+      if (n.dot(yielding.normal) > -std::sqrt(0.5)) continue;  // not beneath it, seen from the surface
+      const Real r = 0.5 * threads_[under.thread].material().collisionDiameter;
+      for (const Contact& d : contacts_) {
+        if (d.threadThread() || d.a.thread != under.thread || std::abs(d.a.segment - under.segment) > 1 ||
+            rank(d.shape) >= rank(yielding.shape))
+          continue;
+        const Shape& floor = collisionShapes_[d.shape];
+        const SurfacePoint sp = d.triangle < 0 ? floor.closest(underPoint) : floor.closestOnTriangle(d.triangle, underPoint);
+        if (sp.normal.dot(n) < std::sqrt(0.5)) continue;
+        const Real floorClosing = h * std::max<Real>(0, floor.velocityAt(sp.point).dot(sp.normal));
+        least = std::min(least, open(opened, c.gap) + open(opened, sp.distance - r - def_.contact.tolerance) - floorClosing);
+      }
     }
     return least - closing(yielding);
   };
   const auto allowance = [&](const Contact& c) { return kAllowedPenetration * radius(c); };
-  // A pinch: no room between the two surfaces for the thread. Round it the yielding surface has
+  // A pinch: no room between the two surfaces for the thread, either overlapping past the
+  // allowance after the step, or jammed: a surface closing on thread that touches the other,
+  // with less open gap between them than it closes (a jaw lowered at 5 mm/s closes 5 um a step,
+  // under the allowance, and the rows asked 6.4 N of a thread nothing pulls:
+  // Pinch.ClosedJawsPressedSlowlyOnThreadOnAPlaneLetItThrough). Round it the yielding surface has
   // sunk into the thread too, and its contacts there push the thread apart along itself, which
   // it cannot stretch to: those that overlap, or will in the step, where the thread lies on the
   // other surface go too.
@@ -234,7 +269,9 @@ int World::dropPinchedContacts(Real h) {
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
     const Contact& c = contacts_[i];
     if (c.threadThread() || rank(c.shape) == 0) continue;
-    if (passing_.count(key(c)) || c.gap + room(c, true) < -allowance(c)) seeds.push_back(i);
+    const bool overlapping = c.gap + std::min(room(c, true), stackedRoom(c)) < -allowance(c);
+    const bool jammed = closing(c) > 0 && open(true, c.gap) + std::min(room(c, true, true), stackedRoom(c, true)) < 0;
+    if (passing_.count(key(c)) || overlapping || jammed) seeds.push_back(i);
   }
   for (std::size_t i : seeds) {
     const Contact& p = contacts_[i];
@@ -242,7 +279,7 @@ int World::dropPinchedContacts(Real h) {
     const Real reach = collisionShapes_[p.shape].radius + 2 * radius(p);
     for (const Contact& c : contacts_)
       if (c.shape == p.shape && c.a.thread == p.a.thread && c.gap < closing(c) && (c.pointA - p.pointA).norm() < reach &&
-          room(c, false) < allowance(c))
+          std::min(room(c, false), stackedRoom(c)) < allowance(c))
         passing_.insert(key(c));
   }
   const std::size_t before = contacts_.size();
@@ -675,9 +712,9 @@ StepReport World::advance(Real h, int depth) {
   def.timeStep = h;
   Snapshot before = snapshot();
   StepReport report = stepOnce(def, before);
-  // Kinematic jaws opening inside a tight wrap ask the inextensible thread to lengthen round
-  // them (18.3 kN on the jaws in one step of an instrument tie, and the thread broke): jaws whose
-  // drive cannot open against the thread stay where they are for the rest of the step.
+  // Kinematic jaws opening inside a wrap that cannot give stretch the inextensible thread round
+  // them until it breaks (JawTorque tests): jaws whose drive cannot open against the thread stay
+  // where they are for the rest of the step.
   if (const std::vector<int> stalled = stalledJaws(before, h); !stalled.empty()) {
     restore(before);
     for (int id : stalled) {

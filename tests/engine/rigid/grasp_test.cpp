@@ -168,12 +168,16 @@ TEST(Grasp, ThreadComingBackAcrossTheHoldingJawsCollidesWithThem) {
               "upper jaw, %.2e m from the lower; closed jaws' force at most %.2e N; %d steps over 10 N\n", between,
               upper, lower, closedForce, crushing);
   EXPECT_GT(upper, -0.1 * r);
-  // Through the lower jaw by its width and what it keeps off the upper: measured -2.2 r.
-  EXPECT_GT(lower, -2.5 * r);
-  EXPECT_LT(closedForce, 0.01);  // measured 1.8e-3 N
-  // One step still reads 0.93 MN as the stretch first meets both jaws (not mended: README,
-  // Pinches); without the pinch between the jaws the next read 1.2 MN too.
-  EXPECT_LE(crushing, 1);
+  // Through the lower jaw by its width and what it keeps off the upper: measured -3.7 r. The
+  // lower jaw yields as soon as it closes on the stretch against the upper (jammed: no open gap
+  // left), where it used to yield only once past the allowance (-2.2 r then, 1.8e-3 N on the
+  // closed jaws). The upper jaw has pushed the stress-free stretch 0.46 mm down, so it bears on
+  // it as a bent rod (measured 0.17 N).
+  EXPECT_GT(lower, -4 * r);
+  EXPECT_LT(closedForce, 0.3);
+  // One step read 0.93 MN as the stretch first met both jaws before jammed contacts yielded too
+  // (README, Pinches); without the pinch between the jaws the next read 1.2 MN too.
+  EXPECT_EQ(crushing, 0);
 }
 
 // A thread clamped at one end, grasped at the other and pulled straight away at 0.5 m/s: it

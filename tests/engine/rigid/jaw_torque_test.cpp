@@ -1,7 +1,6 @@
 // The jaws' drive opens them with a bounded moment (InstrumentDef::maxJawTorque): against a thread
 // that pushes back harder they stay where they are (World::stalledJaws). Kinematic jaws opened
-// inside a tight wrap asked the inextensible thread to lengthen round them: 18.3 kN on the jaws
-// in one step of an instrument tie, and the thread broke.
+// inside a wrap that cannot give stretch the inextensible thread round them until it breaks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
