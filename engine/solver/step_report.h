@@ -22,7 +22,7 @@ struct StepReport {
   Real maxShapePenetration = 0;   ///< deepest overlap of a thread with a shape, start or end [m]
   bool contactOverrun = false;    ///< a contact ended deeper than allowed (the step is redone)
   int pinched = 0;                ///< instrument and needle contacts let through: no room for the thread against a shape
-  int stalledJaws = 0;  ///< instruments whose jaws stayed shut: opening asked more than their drive's moment
+  int stalledJaws = 0;  ///< instruments whose jaws stopped where they were: opening asked more than their drive gives
   Real maxGraspError = 0;  ///< largest distance of a grasped thread point from its jaw point, end of step [m]
 };
 
