@@ -62,6 +62,24 @@ inline ThreadDef clampedCompliantThread() {
   return d;
 }
 
+// A 5-0 thread (0.1 mm) laid half round the upper jaw of closed jaws along y through the origin
+// (its axis at z = jaw radius), with 5 mm vertical tails, 50 segments. Not the 3-0: round a 1 mm
+// jaw its bending force EI / R^2 (about 1 N) is comparable to the loads and unwinds the wrap
+// (measured: 1.2 mm of slip at 0.8 of the capstan limit); the 5-0's is 0.03 N.
+inline ThreadDef drapedOverUpperJaw(const InstrumentGeometry& g) {
+  Material m = vicryl30();
+  m.diameter = m.collisionDiameter = 0.1e-3;
+  const Real rj = g.jawRadius, rp = rj + 0.5 * m.collisionDiameter, tail = 0.005;
+  std::vector<Vec3> points;
+  for (int k = 20; k > 0; --k) points.push_back(Vec3(-rp, 0, rj - tail * k / 20));
+  for (int k = 0; k <= 100; ++k) {
+    const Real phi = kPi * (1 - Real(k) / 100);
+    points.push_back(Vec3(rp * std::cos(phi), 0, rj + rp * std::sin(phi)));
+  }
+  for (int k = 1; k <= 20; ++k) points.push_back(Vec3(rp, 0, rj - tail * k / 20));
+  return alongPolyline(m, points, 50);
+}
+
 inline Vec3 centreOfMass(const Thread& t) {
   Vec3 c = Vec3::Zero();
   Real m = 0;

@@ -36,9 +36,8 @@ TEST(JawTorque, OpeningRateIsTheFiniteDifferenceOfTheJawsPoints) {
   }
 }
 
-// Closed jaws along y (opening along z), a 5-0 thread (0.1 mm: its bending force round a 1 mm
-// jaw is 0.03 N, small against the loads) laid half round the upper jaw at mid-jaw, with 5 mm
-// vertical tails. The ends are either pulled down with `tension` N each or clamped; after 0.1 s
+// Closed jaws along y (opening along z), a 5-0 thread laid half round the upper jaw at mid-jaw
+// (test::drapedOverUpperJaw: its bending force is small against the loads). The ends are either pulled down with `tension` N each or clamped; after 0.1 s
 // the jaws are told to open to 0.4 rad.
 struct DrapedOpening {
   Real jaw = 0;          // the jaws' angle 0.2 s after told to open [rad]
@@ -54,18 +53,7 @@ DrapedOpening openUnderDrapedThread(Real tension, bool clamped, Real maxJawTorqu
   InstrumentDef def = test::driverAt(Vec3::Zero(), Vec3::UnitY(), Vec3::UnitZ(), 0);
   def.maxJawTorque = maxJawTorque;
   const int driver = world.addInstrument(def);
-  const Real rj = def.geometry.jawRadius;
-  Material m = test::vicryl30();
-  m.diameter = m.collisionDiameter = 0.1e-3;
-  const Real rp = rj + 0.5 * m.collisionDiameter, tail = 0.005;
-  std::vector<Vec3> points;
-  for (int k = 20; k > 0; --k) points.push_back(Vec3(-rp, 0, rj - tail * k / 20));
-  for (int k = 0; k <= 100; ++k) {
-    const Real phi = kPi * (1 - Real(k) / 100);
-    points.push_back(Vec3(rp * std::cos(phi), 0, rj + rp * std::sin(phi)));
-  }
-  for (int k = 1; k <= 20; ++k) points.push_back(Vec3(rp, 0, rj - tail * k / 20));
-  ThreadDef d = test::alongPolyline(m, points, 50);
+  ThreadDef d = test::drapedOverUpperJaw(def.geometry);
   if (clamped) {
     d.clamps.push_back({0, true, true});
     d.clamps.push_back({d.segments, true, true});

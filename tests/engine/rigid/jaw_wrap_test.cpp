@@ -20,22 +20,7 @@ Real slid(Real ratio, Real duration) {
   World world(test::weightlessDamped());
   InstrumentDef def = test::driverAt(Vec3::Zero(), Vec3::UnitY(), Vec3::UnitZ(), 0);
   const int driver = world.addInstrument(def);
-  const Real rj = def.geometry.jawRadius;
-
-  // A 5-0 thread (0.1 mm): round a 1 mm jaw the 3-0's bending force EI / R^2 (about 1 N) is
-  // comparable to the tension and unwinds the wrap (measured: 1.2 mm of slip at 0.8 of the
-  // limit); the 5-0's is 0.03 N.
-  Material m = test::vicryl30();
-  m.diameter = m.collisionDiameter = 0.1e-3;
-  const Real rp = rj + 0.5 * m.collisionDiameter, tail = 0.005;
-  std::vector<Vec3> points;
-  for (int k = 20; k > 0; --k) points.push_back(Vec3(-rp, 0, rj - tail * k / 20));
-  for (int k = 0; k <= 100; ++k) {
-    const Real phi = kPi * (1 - Real(k) / 100);
-    points.push_back(Vec3(rp * std::cos(phi), 0, rj + rp * std::sin(phi)));
-  }
-  for (int k = 1; k <= 20; ++k) points.push_back(Vec3(rp, 0, rj - tail * k / 20));
-  ThreadDef d = test::alongPolyline(m, points, 50);
+  ThreadDef d = test::drapedOverUpperJaw(def.geometry);
   // Both ends start at 1 N (balanced); the loading end's extra ramps in over 0.1 s.
   d.loads.push_back({0, Vec3(0, 0, -kHold), Vec3::Zero(), 0, 0});
   d.loads.push_back({-1, Vec3(0, 0, -kHold), Vec3::Zero(), 0, 0});
@@ -53,7 +38,7 @@ Real slid(Real ratio, Real duration) {
     // Slid off: a free thread pulled by newtons flies; the slip is what was to be seen.
     if ((world.threads()[0].nodes().front().x - start).norm() > 2e-3) break;
   }
-  EXPECT_LT(penetration, 0.1 * 0.5 * m.collisionDiameter);
+  EXPECT_LT(penetration, 0.1 * 0.5 * d.material.collisionDiameter);
   const Real moved = (world.threads()[0].nodes().front().x - start).norm();
   std::printf("jaw wrap: ratio %.2f (limit %.3f): holding end slid %.3e m, contact force on the jaws %.3f N\n",
               ratio, std::exp(def.friction * kPi), moved, force);
