@@ -190,11 +190,8 @@ int World::dropPinchedContacts(Real h) {
   // thread on that surface, and they stay gone until the two are clear of each other (once past
   // the centreline they would push the thread on through the surface). Jaws closing on thread
   // they do not hold squeeze it between them alike (9.7 MN in one step: pinch_test.cpp).
-  // buildCollisionShapes puts each instrument's kInstrumentShapes parts after the static shapes.
-  const int firstInstrumentShape = static_cast<int>(shapes_.size());
-  const auto rank = [this, firstInstrumentShape](int shape) {
-    if (shapeOwner_[shape] >= 0)
-      return 2 + kInstrumentShapes * shapeOwner_[shape] + (shape - firstInstrumentShape) % kInstrumentShapes;
+  const auto rank = [this](int shape) {
+    if (shapeOwner_[shape] >= 0) return 2 + kInstrumentShapes * shapeOwner_[shape] + instrumentPart(shape);
     return shapeNeedle_[shape] >= 0 ? 1 : 0;
   };
   const auto key = [](const Contact& c) { return std::tuple<int, int, int>(c.a.thread, c.shape, c.a.segment); };
@@ -208,29 +205,37 @@ int World::dropPinchedContacts(Real h) {
   const auto closing = [&](const Contact& c) {
     return h * std::max<Real>(0, collisionShapes_[c.shape].velocityAt(c.pointB).dot(c.normal));
   };
-  // The gap to the higher-ranked surfaces at a yielding contact's thread point, less what they
-  // and the yielding surface close in the step; `facing`: only the surfaces that face it (from
-  // the others the thread squeezes out sideways); `open`: overlaps count as no gap, for what the
-  // rows can give (an overlapping contact may go no deeper, but need not come out in the step).
-  const auto open = [](bool only, Real gap) { return only ? std::max<Real>(0, gap) : gap; };
-  const auto room = [&](const Contact& yielding, bool facing, bool opened = false) {
-    const Real r = radius(yielding);
+  // A gap as the rows can give it: with `openOnly`, overlaps count as none (an overlapping
+  // contact may go no deeper, but need not come out in the step).
+  const auto given = [](bool openOnly, Real gap) { return openOnly ? std::max<Real>(0, gap) : gap; };
+  // The room at `point` of `thread` (near `segment`, or anywhere for -1) towards the surfaces it
+  // touches that rank above `rankLimit`: their gaps there, less what they close in the step;
+  // `facing`: only those that face `push` (from the others the thread squeezes out sideways).
+  const auto surfaceRoom = [&](int thread, int segment, const Vec3& point, const Vec3& push, int rankLimit, bool facing,
+                               bool openOnly) {
+    const Real r = 0.5 * threads_[thread].material().collisionDiameter;
     Real least = std::numeric_limits<Real>::infinity();
     for (const Contact& c : contacts_) {
-      if (c.threadThread() || c.a.thread != yielding.a.thread || rank(c.shape) >= rank(yielding.shape)) continue;
+      if (c.threadThread() || c.a.thread != thread || rank(c.shape) >= rankLimit) continue;
+      if (segment >= 0 && std::abs(c.a.segment - segment) > 1) continue;
       const Shape& other = collisionShapes_[c.shape];
-      const SurfacePoint sp =
-          c.triangle < 0 ? other.closest(yielding.pointA) : other.closestOnTriangle(c.triangle, yielding.pointA);
-      if (facing && sp.normal.dot(yielding.normal) > -std::sqrt(0.5)) continue;
+      const SurfacePoint sp = c.triangle < 0 ? other.closest(point) : other.closestOnTriangle(c.triangle, point);
+      if (facing && sp.normal.dot(push) > -std::sqrt(0.5)) continue;
       const Real otherClosing = h * std::max<Real>(0, other.velocityAt(sp.point).dot(sp.normal));
-      least = std::min(least, open(opened, sp.distance - r - def_.contact.tolerance) - otherClosing);
+      least = std::min(least, given(openOnly, sp.distance - r - def_.contact.tolerance) - otherClosing);
     }
-    return least - closing(yielding);
+    return least;
+  };
+  // The room a yielding contact's thread point has towards the higher-ranked surfaces, less what
+  // the yielding surface closes in the step.
+  const auto room = [&](const Contact& yielding, bool facing, bool openOnly = false) {
+    return surfaceRoom(yielding.a.thread, -1, yielding.pointA, yielding.normal, rank(yielding.shape), facing, openOnly) -
+           closing(yielding);
   };
   // A strand pressed onto another strand that lies on a higher-ranked surface (a wrap under a
   // driver's jaw onto the tail on the dome) has no more room: the gap between the two strands
   // and the lower one's room on that surface, less what the yielding surface closes.
-  const auto stackedRoom = [&](const Contact& yielding, bool opened = false) {
+  const auto stackedRoom = [&](const Contact& yielding, bool openOnly = false) {
     Real least = std::numeric_limits<Real>::infinity();
     for (const Contact& c : contacts_) {
       if (!c.threadThread()) continue;
@@ -239,20 +244,10 @@ int World::dropPinchedContacts(Real h) {
       const bool isB = c.b.thread == yielding.a.thread && std::abs(c.b.segment - yielding.a.segment) <= 1;
       if (!isA && !isB) continue;
       const CurveLocation& under = isA ? c.b : c.a;
-      const Vec3& underPoint = isA ? c.pointB : c.pointA;
       const Vec3 n = isA ? c.normal : Vec3(-c.normal);
       if (n.dot(yielding.normal) > -std::sqrt(0.5)) continue;  // not beneath it, seen from the surface
-      const Real r = 0.5 * threads_[under.thread].material().collisionDiameter;
-      for (const Contact& d : contacts_) {
-        if (d.threadThread() || d.a.thread != under.thread || std::abs(d.a.segment - under.segment) > 1 ||
-            rank(d.shape) >= rank(yielding.shape))
-          continue;
-        const Shape& floor = collisionShapes_[d.shape];
-        const SurfacePoint sp = d.triangle < 0 ? floor.closest(underPoint) : floor.closestOnTriangle(d.triangle, underPoint);
-        if (sp.normal.dot(n) < std::sqrt(0.5)) continue;
-        const Real floorClosing = h * std::max<Real>(0, floor.velocityAt(sp.point).dot(sp.normal));
-        least = std::min(least, open(opened, c.gap) + open(opened, sp.distance - r - def_.contact.tolerance) - floorClosing);
-      }
+      least = std::min(least, given(openOnly, c.gap) + surfaceRoom(under.thread, under.segment, isA ? c.pointB : c.pointA,
+                                                                   -n, rank(yielding.shape), true, openOnly));
     }
     return least - closing(yielding);
   };
@@ -270,7 +265,7 @@ int World::dropPinchedContacts(Real h) {
     const Contact& c = contacts_[i];
     if (c.threadThread() || rank(c.shape) == 0) continue;
     const bool overlapping = c.gap + std::min(room(c, true), stackedRoom(c)) < -allowance(c);
-    const bool jammed = closing(c) > 0 && open(true, c.gap) + std::min(room(c, true, true), stackedRoom(c, true)) < 0;
+    const bool jammed = closing(c) > 0 && given(true, c.gap) + std::min(room(c, true, true), stackedRoom(c, true)) < 0;
     if (passing_.count(key(c)) || overlapping || jammed) seeds.push_back(i);
   }
   for (std::size_t i : seeds) {
@@ -623,8 +618,7 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
     if (!c.threadThread() && shapeOwner_[c.shape] >= 0) {
       InstrumentState& owner = instruments_.at(shapeOwner_[c.shape]);
       owner.contactImpulse += std::abs(c.impulse(0));
-      const int part = (c.shape - static_cast<int>(shapes_.size())) % kInstrumentShapes;
-      owner.jawLoad += impulse.dot(jawOpeningRate(owner.def, owner.pose, part, c.pointB));
+      owner.jawLoad += impulse.dot(jawOpeningRate(owner.def, owner.pose, instrumentPart(c.shape), c.pointB));
     }
     for (MountedShape& m : mounts_)
       if (!c.threadThread() && c.shape == m.shape) m.impulse -= impulse;  // the thread's, reversed

@@ -153,6 +153,9 @@ class World {
   // Collision shapes: the static ones, then the instruments' capsules at their poses (id order),
   // moving to `next` in h (h = 0 or no entry: at rest).
   void buildCollisionShapes(const std::map<int, InstrumentPose>& next, Real h);
+  // Which of its instrument's kInstrumentShapes parts a collision shape is (0 shaft, 1 upper jaw,
+  // 2 lower jaw): buildCollisionShapes puts each instrument's parts after the static shapes.
+  int instrumentPart(int shape) const { return (shape - static_cast<int>(shapes_.size())) % kInstrumentShapes; }
   // Drops the contacts of a grasped thread inside the jaws that hold it, on the stretch that runs
   // through them from the grasped point (the attachment holds it there), and those between the
   // two ends of a cut until they part.

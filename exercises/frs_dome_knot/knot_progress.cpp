@@ -131,7 +131,7 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
     if (!looseSince_) looseSince_ = t;
     tight = t - *looseSince_ < rules_.throwHoldTime - 1e-9;
   }
-  if (tight == readTight || !tight) looseSince_.reset();
+  if (readTight || !tight) looseSince_.reset();
   if (tight && !tight_) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "tightness %.1f, %.2f mm from the ring", knot_.tightness, knot_.ringDistance * 1e3);
