@@ -14,9 +14,11 @@
 // contact force on each instrument, the deepest overlaps of strands and of the thread in a shape
 // and the most substeps of a step since the last line), the exercise's events, each step in
 // numerical trouble (which kind, its substeps and peak tension), each break and each grasp,
-// release, drop and cut as it happens, the outcome, every thread node and the instruments' poses. With a box (centre CX CY CZ, half size HALF [m])
-// it renders it from above, the front and the side at each T and at END, to OUT.T.top.png and
-// so on. SCRIPT must have BASE's keyframes up to FORK_TIME (a spline also reads the keys after
+// release, drop and cut as it happens, the outcome, every thread node and the instruments'
+// poses. With a box (centre CX CY CZ, half size HALF [m]) it renders it from above, the front and
+// the side at each T and at END, to OUT.T.top.png and so on, and writes the nodes and poses at
+// each T too (a STATE line heads each set: where the tail lay as the jaws came to it). SCRIPT
+// must have BASE's keyframes up to FORK_TIME (a spline also reads the keys after
 // them: fork at the last key two scripts share but one). Children run side by side; "quit" waits
 // for them.
 // Why: at 240 segments a session plays 3 to 7 simulated seconds a minute, so trying an ending
@@ -116,6 +118,24 @@ const char* instrumentEventName(engine::InstrumentEventKind kind) {
   return "?";
 }
 
+// Every thread node and the instruments' poses, headed by the time.
+void writeState(FILE* out, const FrsDomeKnotExercise& ex) {
+  std::fprintf(out, "STATE %.3f s\n", ex.world().time());
+  const std::vector<engine::Thread>& threads = ex.world().threads();
+  for (std::size_t t = 0; t < threads.size(); ++t)
+    for (std::size_t i = 0; i < threads[t].nodes().size(); ++i) {
+      const engine::Vec3& x = threads[t].nodes()[i].x;
+      std::fprintf(out, "NODE %zu %zu %.5f %.5f %.5f\n", t, i, x.x(), x.y(), x.z());
+    }
+  for (int id : ex.instruments()) {
+    const engine::InstrumentState& s = ex.world().instrument(id);
+    const engine::Vec3 axis = s.pose.orientation * engine::Vec3::UnitX();
+    std::fprintf(out, "INSTRUMENT %d tip %.5f %.5f %.5f jaws along %.3f %.3f %.3f jaw %.2f grasp thread %d segment %d u %.2f\n", id,
+                 s.pose.tip.x(), s.pose.tip.y(), s.pose.tip.z(), axis.x(), axis.y(), axis.z(), s.pose.jaw, s.grasp.thread,
+                 s.grasp.segment, s.grasp.u);
+  }
+}
+
 // Steps `ex` with `script`'s targets until `until`; logs to `out` when given, renders `shots`.
 void play(FrsDomeKnotExercise& ex, const exercises::Trajectory& script, double until, FILE* out, Shots* shots,
           std::unique_ptr<app::OffscreenRenderer>& gfx) {
@@ -128,6 +148,7 @@ void play(FrsDomeKnotExercise& ex, const exercises::Trajectory& script, double u
   while (ex.world().time() < until - half) {
     if (shots && !shots->times.empty() && shots->times.front() <= ex.world().time() + half) {
       render(ex.world(), *shots, gfx);
+      if (out) writeState(out, ex);
       shots->times.erase(shots->times.begin());
     }
     script.sample(ex.world().time(), targets);
@@ -141,9 +162,14 @@ void play(FrsDomeKnotExercise& ex, const exercises::Trajectory& script, double u
                    r.nanCount > 0 ? " not finite (state restored)" : "", r.substeps, r.maxTension);
     for (const engine::BreakEvent& b : ex.world().breakEvents())  // this step's
       std::fprintf(out, "BREAK %.4f s thread %d segment %d at %.3g N\n", b.time, b.thread, b.segment, b.tension);
-    for (const engine::InstrumentEvent& i : ex.world().instrumentEvents())  // this step's
-      std::fprintf(out, "%s %.4f s instrument %d thread %d segment %d u %.2f\n", instrumentEventName(i.kind), i.time,
+    for (const engine::InstrumentEvent& i : ex.world().instrumentEvents()) {  // this step's
+      std::fprintf(out, "%s %.4f s instrument %d thread %d segment %d u %.2f", instrumentEventName(i.kind), i.time,
                    i.instrument, i.thread, i.segment, i.u);
+      const engine::Grasp& g = ex.world().instrument(i.instrument).grasp;
+      if (i.kind == engine::InstrumentEventKind::Grasp && g.active())  // where in the jaws (x from the tip, z opening)
+        std::fprintf(out, " at (%.2f, %.2f, %.2f) mm", g.anchor.x() * 1e3, g.anchor.y() * 1e3, g.anchor.z() * 1e3);
+      std::fprintf(out, "\n");
+    }
     const auto& e = ex.progress().events();
     for (; events < e.size(); ++events)
       std::fprintf(out, "EVENT %.2f %s %s\n", e[events].time, exercises::knotEventName(e[events].kind), e[events].detail.c_str());
@@ -164,19 +190,7 @@ void writeFinalState(FILE* out, FrsDomeKnotExercise& ex) {
   const exercises::ExerciseOutcome o = ex.outcome();
   std::fprintf(out, "OUTCOME %s tight=%d %.2f r, %.2f mm from the ring, ruptures %d\n", engine::surgicalKnotClassName(o.knotClass),
                static_cast<int>(o.tight), o.tightness, o.ringDistance * 1e3, o.ruptures);
-  const std::vector<engine::Thread>& threads = ex.world().threads();
-  for (std::size_t t = 0; t < threads.size(); ++t)
-    for (std::size_t i = 0; i < threads[t].nodes().size(); ++i) {
-      const engine::Vec3& x = threads[t].nodes()[i].x;
-      std::fprintf(out, "NODE %zu %zu %.5f %.5f %.5f\n", t, i, x.x(), x.y(), x.z());
-    }
-  for (int id : ex.instruments()) {
-    const engine::InstrumentState& s = ex.world().instrument(id);
-    const engine::Vec3 axis = s.pose.orientation * engine::Vec3::UnitX();
-    std::fprintf(out, "INSTRUMENT %d tip %.5f %.5f %.5f jaws along %.3f %.3f %.3f jaw %.2f grasp thread %d segment %d u %.2f\n", id,
-                 s.pose.tip.x(), s.pose.tip.y(), s.pose.tip.z(), axis.x(), axis.y(), axis.z(), s.pose.jaw, s.grasp.thread,
-                 s.grasp.segment, s.grasp.u);
-  }
+  writeState(out, ex);
 }
 
 }  // namespace

@@ -232,18 +232,18 @@ def tightened_throw():
     return pulled(retaken_throw(), TIGHTENING)
 
 
-def second_throw_wrap():
+def second_throw_wrap(behind=0.004):
     """A start of the second throw, not a throw yet (README, "Not done yet"): the textbook
     instrument tie's wrap. The left lets the tail go and points its jaws along -y 34 mm above
     where the tail lies; the right, facing them (pointing +y, so that its body never sweeps round
     the left's), holds the needle so that the swage lies straight inwards from its grip, and
     circles the left jaws' axis at 23 mm, clockwise seen along +y, the swage 13 mm from the axis
-    and 4 mm behind the left's tip: the strand winds once round the left jaws. They open, ready to
-    take the tail."""
+    and `behind` the left's tip [m]: the strand winds once round the left jaws. They open, ready
+    to take the tail."""
     left, right, scissors = pulled(retaken_throw(), TIGHTENING, hold=0.0)
     tip = (0.0299, -0.0178, 0.126)   # over the tail 30 mm from the knot, 1.5 mm beyond it
-    # the needle sits 4 mm behind the right's tip, the swage 4 mm behind the left's
-    centre = (tip[0], tip[1] + 0.008, tip[2])
+    # the needle sits 4 mm behind the right's tip
+    centre = (tip[0], tip[1] + behind + 0.004, tip[2])
     knot = (-0.0030, 0.0012, 0.0953)   # where the tightened throw's knot lies (README)
     grip, lead, period = 0.023, 0.6, 5.0
 
