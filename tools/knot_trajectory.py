@@ -7,6 +7,7 @@ scripted trajectories (exercises/trajectory.h).
     python3 tools/knot_trajectory.py air-knot assets/trajectories/frs-dome-knot-air-knot.yaml
     python3 tools/knot_trajectory.py cut-tails assets/trajectories/frs-dome-knot-cut-tails.yaml
     python3 tools/knot_trajectory.py second-throw-wrap /tmp/second-throw-wrap.yaml   (a probe base)
+    python3 tools/knot_trajectory.py second-throw-take /tmp/second-throw-take.yaml   (a probe base)
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
 eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
@@ -232,7 +233,7 @@ def tightened_throw():
     return pulled(retaken_throw(), TIGHTENING)
 
 
-def second_throw_wrap(behind=0.004):
+def wrapped_second_throw(behind=0.004):
     """A start of the second throw, not a throw yet (README, "Not done yet"): the textbook
     instrument tie's wrap. The left lets the tail go and points its jaws along -y 34 mm above
     where the tail lies; the right, facing them (pointing +y, so that its body never sweeps round
@@ -274,9 +275,41 @@ def second_throw_wrap(behind=0.004):
     for k in range(1, n + 1):
         pos, q = right_pose(a0 - total * k / n)
         right.move(period * total / (2 * math.pi) / n, pos=pos, q=q, stop=(k == n))
-    # 12. the left opens, ready to take the tail
     left.hold(right.t)
+    return [left, right, scissors]
+
+
+def second_throw_wrap(behind=0.004):
+    left, right, scissors = wrapped_second_throw(behind)
+    # 12. the left opens, ready to take the tail
     left.move(0.3, jaw=0.4)
+    for tr in (left, right, scissors):
+        tr.hold(left.t + 1.0)
+    return [left, right, scissors]
+
+
+def second_throw_take():
+    """The wrap, then the tail taken through the jaws' mouth, not a throw yet (README, "Not done
+    yet"): the closed jaws and the right come down together 35 mm, the jaws' tip level with the
+    tail and 10 mm short of where it crosses under their axis (jaws brought down onto it press it
+    under them), open, are pushed on 12 mm so that the tail enters their mouth, close on it (0.6-0.9
+    mm behind their tip) and back out 20 mm through the wrap while the right draws the strand
+    15 mm forward. The wrap comes off their tip round both sides of the grasp: a bight of the tail
+    through it, with 28 mm of tail beyond the grasp still to come through."""
+    left, right, scissors = wrapped_second_throw()
+    crossing = (0.0299, -0.0195, 0.0890)   # where the tail crossed under the jaws' axis (probed)
+    shift = (crossing[0] - left.pos[0], crossing[1] + 0.010 - left.pos[1], crossing[2] - left.pos[2])
+    for tr in (left, right):
+        tr.move(1.5, pos=tuple(tr.pos[i] + shift[i] for i in range(3)))
+    left.move(0.3, jaw=0.3)
+    right.hold(left.t)
+    for tr in (left, right):
+        tr.move(1.0, pos=(tr.pos[0], tr.pos[1] - 0.012, tr.pos[2]))
+    left.move(0.3, jaw=CLOSED)
+    left.move(0.2)
+    right.hold(left.t)
+    left.move(2.0, pos=(left.pos[0], left.pos[1] + 0.020, left.pos[2]))
+    right.move(2.0, pos=(right.pos[0], right.pos[1] - 0.015, right.pos[2]))
     for tr in (left, right, scissors):
         tr.hold(left.t + 1.0)
     return [left, right, scissors]
@@ -323,6 +356,7 @@ TRAJECTORIES = {
     "air-knot": (air_knot, "first throw handed over and tightened in the air", 240),
     "cut-tails": (cut_tails, "first throw tightened on the eyelets, then both tails cut", 240),
     "second-throw-wrap": (second_throw_wrap, "first throw tightened, then a second throw's wrap (a probe base)", 240),
+    "second-throw-take": (second_throw_take, "first throw tightened, a second throw's wrap and the tail taken (a probe base)", 240),
 }
 
 
