@@ -239,8 +239,7 @@ def wrapped_second_throw(behind=0.004):
     where the tail lies; the right, facing them (pointing +y, so that its body never sweeps round
     the left's), holds the needle so that the swage lies straight inwards from its grip, and
     circles the left jaws' axis at 23 mm, clockwise seen along +y, the swage 13 mm from the axis
-    and `behind` the left's tip [m]: the strand winds once round the left jaws. They open, ready
-    to take the tail."""
+    and `behind` the left's tip [m]: the strand winds once round the left jaws."""
     left, right, scissors = pulled(retaken_throw(), TIGHTENING, hold=0.0)
     tip = (0.0299, -0.0178, 0.126)   # over the tail 30 mm from the knot, 1.5 mm beyond it
     # the needle sits 4 mm behind the right's tip
@@ -280,6 +279,7 @@ def wrapped_second_throw(behind=0.004):
 
 
 def second_throw_wrap(behind=0.004):
+    """The wrap, then the left opens, ready to take the tail (a probe base)."""
     left, right, scissors = wrapped_second_throw(behind)
     # 12. the left opens, ready to take the tail
     left.move(0.3, jaw=0.4)
