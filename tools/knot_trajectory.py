@@ -294,8 +294,9 @@ def second_throw_take():
     tail and 10 mm short of where it crosses under their axis (jaws brought down onto it press it
     under them), open, are pushed on 12 mm so that the tail enters their mouth, close on it (0.6-0.9
     mm behind their tip) and back out 20 mm through the wrap while the right draws the strand
-    15 mm forward. The wrap comes off their tip round both sides of the grasp: a bight of the tail
-    through it, with 28 mm of tail beyond the grasp still to come through."""
+    15 mm forward. The wrap comes off their tip, but no second throw is read: most likely it lies
+    round both sides of the grasp, a bight of the tail through it, with the 28 mm of tail beyond
+    the grasp still to come through."""
     left, right, scissors = wrapped_second_throw()
     crossing = (0.0299, -0.0195, 0.0890)   # where the tail crossed under the jaws' axis (probed)
     shift = (crossing[0] - left.pos[0], crossing[1] + 0.010 - left.pos[1], crossing[2] - left.pos[2])
