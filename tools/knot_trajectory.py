@@ -8,6 +8,7 @@ scripted trajectories (exercises/trajectory.h).
     python3 tools/knot_trajectory.py cut-tails assets/trajectories/frs-dome-knot-cut-tails.yaml
     python3 tools/knot_trajectory.py second-throw-wrap /tmp/second-throw-wrap.yaml   (a probe base)
     python3 tools/knot_trajectory.py second-throw-take /tmp/second-throw-take.yaml   (a probe base)
+    python3 tools/knot_trajectory.py long-strand-throw /tmp/long-strand-throw.yaml   (a probe base)
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
 eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
@@ -127,9 +128,9 @@ class Track:
                 sys.exit(f"{self.name}: {v:.2f} m/s between {a[0]:.3f} and {b[0]:.3f} s, over {limit} m/s")
 
 
-def wound_first_throw():
-    """Steps 1-4 of the first throw: the tail wound round the strand, the jaws still in the wraps."""
-    pull = 0.005                 # the thread pulled through the eyelets [m]
+def wound_first_throw(pull=0.005):
+    """Steps 1-4 of the first throw: the tail wound round the strand, the jaws still in the wraps.
+    `pull` is the thread pulled through the eyelets [m]: what it adds to the strand the tail loses."""
     end = -0.075 + pull          # the left end after the pull (the thread starts 15 cm along x)
     strand = (0.0116, 0.0)       # above the right eyelet: the long strand stands up from it
     rho, turns, z0, z1, period = 0.009, 2.25, 0.112, 0.098, 4.0   # period: s a turn
@@ -172,9 +173,11 @@ def first_throw():
     return [left, right, scissors]
 
 
-def retaken_throw():
-    """The first throw tucked, handed over and its tail taken again (steps 1-7)."""
-    left, right, scissors = wound_first_throw()
+def retaken_throw(pull=0.005, take=(0.0172, 0.0027, 0.0895), across=0.922):
+    """The first throw tucked, handed over and its tail taken again (steps 1-7). `take`: where the
+    jaws' tip closes on the tail, 2.2 mm below it 3.75 mm from its end, and `across` the tail's
+    heading there [rad] (read from the thread at 19.5 s for the shipped pull, 24 s for 25 mm)."""
+    left, right, scissors = wound_first_throw(pull)
     # 5. the tuck: the jaws turned about the tip to point along +x, so that they go on through
     #    the wraps, and drawn on through them with the tail's end while the strand is led off
     tuck = (0.0205, -0.009, 0.098)
@@ -200,8 +203,7 @@ def retaken_throw():
     left.move(1.5, pos=aside)
     left.move(0.8, pos=(aside[0], aside[1], aside[2] + 0.015))
     left.move(1.0)
-    left.move(1.0, q=jaws_down_holding_thread_along(0.922))
-    take = (0.0172, 0.0027, 0.0895)   # the tip 2.2 mm below the tail 3.75 mm from its end, at 19.5 s
+    left.move(1.0, q=jaws_down_holding_thread_along(across))
     left.move(1.2, pos=(take[0], take[1], take[2] + 0.010))
     left.move(0.6, pos=take)
     left.move(0.2, jaw=CLOSED)
@@ -231,6 +233,18 @@ TIGHTENING = [(3.0, (0.040, 0.005, 0.092), (-0.045, 0.007, 0.115)),
 
 def tightened_throw():
     return pulled(retaken_throw(), TIGHTENING)
+
+
+def long_strand_throw(hold=1.0):
+    """The tightened throw with the thread pulled 25 mm through the eyelets, not 5: the tail 20 mm
+    shorter and the strand 20 mm longer, the reach a second throw tied on the left's jaws needs
+    (README, "Not done yet"). The same moves, the tail retaken where it lies then, and the legs
+    pulled 20 mm further along -x, the last stage 1 mm short of the shipped one each way (not
+    short, the strand breaks at the swage, 17.5 N at 35.31 s): tight from 34.9 s, 14.6 r, 0.76 mm
+    from the ring, 10.1 N at most (a probe base)."""
+    stages = [(dt, (l[0] - 0.020 - 0.001 * (j == 2), l[1], l[2]), (r[0] - 0.020 + 0.001 * (j == 2), r[1], r[2]))
+              for j, (dt, l, r) in enumerate(TIGHTENING)]
+    return pulled(retaken_throw(pull=0.025, take=(0.01603, 0.00191, 0.08857), across=0.995), stages, hold)
 
 
 def wrapped_second_throw(behind=0.004):
@@ -358,6 +372,7 @@ TRAJECTORIES = {
     "cut-tails": (cut_tails, "first throw tightened on the eyelets, then both tails cut", 240),
     "second-throw-wrap": (second_throw_wrap, "first throw tightened, then a second throw's wrap (a probe base)", 240),
     "second-throw-take": (second_throw_take, "first throw tightened, a second throw's wrap and the tail taken (a probe base)", 240),
+    "long-strand-throw": (long_strand_throw, "first throw tightened with a longer strand and a shorter tail (a probe base)", 240),
 }
 
 
