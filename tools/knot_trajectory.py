@@ -239,9 +239,9 @@ def long_strand_throw(hold=1.0):
     """The tightened throw with the thread pulled 25 mm through the eyelets, not 5: the tail 20 mm
     shorter and the strand 20 mm longer, the reach a second throw tied on the left's jaws needs
     (README, "Not done yet"). The same moves, the tail retaken where it lies then, and the legs
-    pulled 20 mm further along -x, the last stage 1 mm short of the shipped one each way (not
-    short, the strand breaks at the swage, 17.5 N at 35.31 s): tight from 34.9 s, 14.6 r, 0.76 mm
-    from the ring, 10.4 N at most (a probe base)."""
+    pulled 20 mm further along -x, the last stage 1 mm short of the shipped one each way (the
+    whole stage breaks the strand at the swage, 17.5 N at 35.31 s): tight from 34.9 s, 14.6 r,
+    0.76 mm from the ring, 10.4 N at most (a probe base)."""
     stages = [(dt, (l[0] - 0.020 - 0.001 * (j == 2), l[1], l[2]), (r[0] - 0.020 + 0.001 * (j == 2), r[1], r[2]))
               for j, (dt, l, r) in enumerate(TIGHTENING)]
     return pulled(retaken_throw(pull=0.025, take=(0.01603, 0.00191, 0.08857), across=0.995), stages, hold)
