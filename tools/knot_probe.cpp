@@ -8,20 +8,19 @@
 //
 //   SCRIPT END OUT [CX CY CZ HALF [T ...]]
 //
-// and for each forks a child that plays SCRIPT from FORK_TIME to END [s] and writes OUT: the
-// knot as read every 0.25 s (class, throws with hand, D for double, and turns; the determinant of
-// the thread closed at infinity, 3 for a half knot, 9 for two single throws; tightness in thread
-// radii, ring distance, ring linking, loops, tension now and the peak since the last line, contact
-// force on each instrument, the deepest overlaps of strands and of the thread in a shape
-// and the most substeps of a step since the last line), the exercise's events, each step in
-// numerical trouble (which kind, its substeps and peak tension), each break and each grasp,
-// release, drop and cut as it happens, the outcome, every thread node and the instruments'
-// poses. With a box (centre CX CY CZ, half size HALF [m]) it renders it from above, the front and
-// the side at each T and at END, to OUT.T.top.png and so on, and writes the nodes and poses at
-// each T too (a STATE line heads each set: where the tail lay as the jaws came to it). SCRIPT
-// must have BASE's keyframes up to FORK_TIME (a spline also reads the keys after
-// them: fork at the last key two scripts share but one). Children run side by side; "quit" waits
-// for them.
+// and for each forks a child that plays SCRIPT from FORK_TIME to END [s] and writes OUT: the knot
+// as read every 0.25 s (class, throws with hand, D for double, and turns; the determinant of the
+// thread closed at infinity, 3 for a half knot, 9 for two single throws; tightness in thread radii,
+// ring distance, ring linking, loops, tension now and the peak since the last line, contact force
+// on each instrument, the deepest overlaps of strands and of the thread in a shape and the most
+// substeps of a step since the last line), the exercise's events, each step in numerical trouble
+// (which kind, its substeps and peak tension), each break and each grasp, release, drop and cut as
+// it happens, the outcome, every thread node and the instruments' poses. With a box (centre CX CY
+// CZ, half size HALF [m]) it renders it from above, the front and the side at each T and at END, to
+// OUT.T.top.png and so on, and writes the nodes and poses at each T too (a STATE line heads each
+// set: where the tail lay as the jaws came to it). SCRIPT must have BASE's keyframes up to
+// FORK_TIME (a spline also reads the keys after them: fork at the last key two scripts share but
+// one). Children run side by side; "quit" waits for them.
 // Why: at 240 segments a session plays 3 to 7 simulated seconds a minute, so trying an ending
 // from a fork costs minutes instead of the session's whole start.
 

@@ -45,6 +45,10 @@ apart and up (stages of 3 and 4 s) instead of low along the dome: the knot is li
 the ring and closes there before the loop through the eyelets draws it down (14.5 thread radii,
 11.5 mm from the ring, 10.8 N at most; tests/exercises/frs_dome_knot/air_knot_test.cpp).
 
+The long-strand throw (a probe base) is the tightened throw with the thread pulled 25 mm through
+the eyelets, not 5: its tail is 20 mm shorter and its strand 20 mm longer, which the textbook
+second throw needs to reach the tail's end (README, "Not done yet").
+
 The knot recogniser reads the throw from the thread as it forms; each script is run at the
 segments its file's header gives (120, or 240 to tighten: at 120 a knot drawn tight passes
 through itself). What it does and does not do yet: README, "Exercises".
@@ -242,8 +246,10 @@ def long_strand_throw(hold=1.0):
     pulled 20 mm further along -x, the last stage 1 mm short of the shipped one each way (the
     whole stage breaks the strand at the swage, 17.5 N at 35.31 s): tight from 34.9 s, 14.6 r,
     0.76 mm from the ring, 10.4 N at most (a probe base)."""
-    stages = [(dt, (l[0] - 0.020 - 0.001 * (j == 2), l[1], l[2]), (r[0] - 0.020 + 0.001 * (j == 2), r[1], r[2]))
-              for j, (dt, l, r) in enumerate(TIGHTENING)]
+    def moved(stage, left_dx, right_dx):
+        dt, l, r = stage
+        return dt, (l[0] + left_dx, l[1], l[2]), (r[0] + right_dx, r[1], r[2])
+    stages = [moved(st, -0.020, -0.020) for st in TIGHTENING[:-1]] + [moved(TIGHTENING[-1], -0.021, -0.019)]
     return pulled(retaken_throw(pull=0.025, take=(0.01603, 0.00191, 0.08857), across=0.995), stages, hold)
 
 
@@ -308,9 +314,9 @@ def second_throw_take():
     tail and 10 mm short of where it crosses under their axis (jaws brought down onto it press it
     under them), open, are pushed on 12 mm so that the tail enters their mouth, close on it (0.6-0.9
     mm behind their tip) and back out 20 mm through the wrap while the right draws the strand
-    15 mm forward. The wrap comes off their tip, but no second throw is read: most likely it lies
-    round both sides of the grasp, a bight of the tail through it, with the 28 mm of tail beyond
-    the grasp still to come through."""
+    15 mm forward. No second throw is read: the wrap still holds three quarters of a turn round
+    the jaws' tip, with the 28 mm of tail beyond the grasp inside it along the jaws (the nodes at
+    50.45 s), and no move of the jaws draws that end through."""
     left, right, scissors = wrapped_second_throw()
     crossing = (0.0299, -0.0195, 0.0890)   # where the tail crossed under the jaws' axis (probed)
     shift = (crossing[0] - left.pos[0], crossing[1] + 0.010 - left.pos[1], crossing[2] - left.pos[2])
