@@ -9,6 +9,7 @@ scripted trajectories (exercises/trajectory.h).
     python3 tools/knot_trajectory.py second-throw-wrap /tmp/second-throw-wrap.yaml   (a probe base)
     python3 tools/knot_trajectory.py second-throw-take /tmp/second-throw-take.yaml   (a probe base)
     python3 tools/knot_trajectory.py long-strand-throw /tmp/long-strand-throw.yaml   (a probe base)
+    python3 tools/knot_trajectory.py second-throw /tmp/second-throw.yaml             (a probe base)
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
 eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
@@ -49,6 +50,11 @@ The long-strand throw (a probe base) is the tightened throw with the thread pull
 the eyelets, not 5: its tail is 20 mm shorter and its strand 20 mm longer, which the textbook
 second throw needs to reach the tail's end (README, "Not done yet").
 
+The second throw (a probe base) goes on from it with the textbook instrument tie: the right winds
+the strand once round the left's level jaws, the left turns them down onto the tail's end, takes
+it and draws it back up through the wrap: a right-handed throw on the left-handed first, a square
+knot, then drawn tight on the eyelets with the hands uncrossed.
+
 The knot recogniser reads the throw from the thread as it forms; each script is run at the
 segments its file's header gives (120, or 240 to tighten: at 120 a knot drawn tight passes
 through itself). What it does and does not do yet: README, "Exercises".
@@ -79,6 +85,37 @@ def quat(xl, yl, zl):
     n = math.sqrt(sum(c * c for c in q))
     q = [c / n for c in q]
     return [-c for c in q] if q[0] < 0 else q
+
+
+def qmul(a, b):
+    """The product of quaternions [w, x, y, z]: b's rotation, then a's."""
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return (w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2)
+
+
+def qconj(q):
+    return (q[0], -q[1], -q[2], -q[3])
+
+
+def qpow(q, f):
+    """The rotation of unit quaternion q, f times its angle about the same axis."""
+    w = max(-1.0, min(1.0, q[0]))
+    half = math.acos(w)
+    s = math.sqrt(max(1e-16, 1 - w * w))
+    return (math.cos(f * half),) + tuple(math.sin(f * half) * c / s for c in q[1:])
+
+
+def rotate(q, v):
+    """v rotated by unit quaternion q."""
+    p = qmul(qmul(q, (0.0,) + tuple(v)), qconj(q))
+    return p[1:]
+
+
+def along(p, d, f):
+    """p + f d."""
+    return tuple(p[i] + f * d[i] for i in range(3))
 
 
 def jaws_down_holding_wire_along_y():
@@ -253,15 +290,18 @@ def long_strand_throw(hold=1.0):
     return pulled(retaken_throw(pull=0.025, take=(0.01603, 0.00191, 0.08857), across=0.995), stages, hold)
 
 
-def wrapped_second_throw(behind=0.004):
-    """A start of the second throw, not a throw yet (README, "Not done yet"): the textbook
-    instrument tie's wrap. The left lets the tail go and points its jaws along -y 34 mm above
-    where the tail lies; the right, facing them (pointing +y, so that its body never sweeps round
-    the left's), holds the needle so that the swage lies straight inwards from its grip, and
-    circles the left jaws' axis at 23 mm, clockwise seen along +y, the swage 13 mm from the axis
-    and `behind` the left's tip [m]: the strand winds once round the left jaws."""
-    left, right, scissors = pulled(retaken_throw(), TIGHTENING, hold=0.0)
-    tip = (0.0299, -0.0178, 0.126)   # over the tail 30 mm from the knot, 1.5 mm beyond it
+def wound_on_jaws(tracks, tip, sense=-1, behind=0.004):
+    """The textbook instrument tie's wrap (README, "Not done yet"). The left lets the tail go and
+    points its jaws along -y with their tip at `tip`; the right, facing them (pointing +y, so that
+    its body never sweeps round the left's), circles the left jaws' axis at 23 mm, the swage
+    `behind` the left's tip [m], through a whole turn and twice the lead: the strand winds once
+    round the left jaws. `sense` -1 circles clockwise seen along +y, the needle held so that the
+    swage lies straight inwards from the grip, 13 mm from the axis. +1 circles the other way and
+    comes to the orbit's start under the jaws (over them the strand lies on the jaws against the
+    orbit, and dragged over them it pulls the first throw off the ring), with the needle rolled so
+    that the swage lies 7 mm inwards and 7 mm ahead of the grip (straight in, the first throw is
+    lifted 6.8 mm off the ring as the jaws come down and they take nothing)."""
+    left, right, scissors = tracks
     # the needle sits 4 mm behind the right's tip
     centre = (tip[0], tip[1] + behind + 0.004, tip[2])
     knot = (-0.0030, 0.0012, 0.0953)   # where the tightened throw's knot lies (README)
@@ -270,9 +310,12 @@ def wrapped_second_throw(behind=0.004):
     def right_pose(a):
         u = (math.cos(a), 0.0, math.sin(a))
         t = (-math.sin(a), 0.0, math.cos(a))
-        s = 1 / math.sqrt(2)   # the jaws' y and z at 45 degrees put the swage straight in
-        y = tuple(s * (u[i] + t[i]) for i in range(3))
-        z = tuple(s * (u[i] - t[i]) for i in range(3))
+        if sense < 0:
+            s = 1 / math.sqrt(2)   # the jaws' y and z at 45 degrees put the swage straight in
+            y = tuple(s * (u[i] + t[i]) for i in range(3))
+            z = tuple(s * (u[i] - t[i]) for i in range(3))
+        else:
+            y, z = u, tuple(-c for c in t)
         return tuple(centre[i] + grip * u[i] for i in range(3)), quat((0.0, 1.0, 0.0), y, z)
 
     # 9. the left lets the tail go, rises, closes and goes over the tail
@@ -280,22 +323,98 @@ def wrapped_second_throw(behind=0.004):
     left.move(0.8, pos=(left.pos[0], left.pos[1], left.pos[2] + 0.020))
     left.move(0.3, jaw=CLOSED)
     left.move(1.5, pos=tip, q=quat((0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)))
-    # 10. the right up, over and down to the orbit's start, `lead` past the point opposite the knot
-    a0 = math.atan2(knot[2] - centre[2], knot[0] - centre[0]) - math.pi + lead
+    # 10. the right to the orbit's start, `lead` short of (or past) the point opposite the knot
+    a0 = math.atan2(knot[2] - centre[2], knot[0] - centre[0]) - math.pi - sense * lead
     start, q0 = right_pose(a0)
-    right.move(1.2, pos=(-0.030, centre[1], 0.150), stop=False)
-    right.move(1.2, pos=(start[0], centre[1], 0.158), q=q0, stop=False)
-    right.move(0.8, pos=start)
+    if sense < 0:   # up, over the jaws and down
+        right.move(1.2, pos=(-0.030, centre[1], max(0.150, tip[2] + 0.024)), stop=False)
+        right.move(1.2, pos=(start[0], centre[1], max(0.158, tip[2] + 0.032)), q=q0, stop=False)
+        right.move(0.8, pos=start)
+    else:           # under the jaws and up
+        right.move(1.2, pos=(-0.030, centre[1], tip[2] - 0.031), stop=False)
+        right.move(1.2, pos=(start[0] + 0.005, centre[1], tip[2] - 0.026), q=q0, stop=False)
+        right.move(1.2, pos=start)
     right.hold(left.t)
     left.hold(right.t)
-    # 11. round the left jaws, a whole turn and twice the lead, a decreasing (clockwise along +y)
+    # 11. round the left jaws
     total = 2 * math.pi + 2 * lead
     n = int(round(12 * total / (2 * math.pi)))
     for k in range(1, n + 1):
-        pos, q = right_pose(a0 - total * k / n)
+        pos, q = right_pose(a0 + sense * total * k / n)
         right.move(period * total / (2 * math.pi) / n, pos=pos, q=q, stop=(k == n))
     left.hold(right.t)
     return [left, right, scissors]
+
+
+def wrapped_second_throw(behind=0.004):
+    """A start of the second throw on the tightened throw, not a throw yet: the wrap with the
+    left's tip 34 mm above where the tail lies, 30 mm from the knot and 1.5 mm beyond it."""
+    return wound_on_jaws(pulled(retaken_throw(), TIGHTENING, hold=0.0), (0.0299, -0.0178, 0.126), behind=behind)
+
+
+def tied_second_throw():
+    """The second throw, an instrument tie on the long-strand throw (a probe base; README, "Not done
+    yet"): the wrap wound the other way round the left's level jaws 45 mm above the tail, then the
+    jaws brought down onto the tail's end pointing down, so that the knot lies behind the wrap (on
+    the shafts' side) as the tie needs, and the end drawn back through the wrap. Steps:
+    12. both drivers lowered together, the left still level, until its jaws are 16 mm above the
+        tail's end (level jaws lowered further reach the dome);
+    13. the left turned about the wrap's centre, 6 mm behind its tip, to point down across the
+        tail, the right turned with it about that centre: the wrap stays on the jaws;
+    14. the jaws opened, lowered 10 mm onto the tail 3.75 mm from its end and closed;
+    15. the right taken below the jaws' tip (its leg of the wrap then pulls the wrap towards the
+        tip: with the right above it the wrap hitches round the jaws as they rise and the strand
+        breaks there, 17.4 N), then the left drawn 25 mm up along its axis while the right draws the
+        strand 5 mm out and 3 mm down: the wrap slides off the jaws' tip onto the tail and the end
+        comes through it.
+    16. the throw tightened, the hands uncrossed as a square knot is drawn: the tail brought back
+        over the knot to -x, the strand led off to +x, both drawn apart low over the dome.
+    A right-handed single throw on the left-handed first: a square knot (determinant 9) from
+    55.0 s, loose (160 thread radii), the first throw 0.75 mm from the ring; drawn tight and
+    seated at 62.55 s (14.4 r, 0.67 mm from the ring), 12.5 r and 0.46 mm at the end, 5.2 N at
+    most after the first throw's tightening. With the second stage 5 mm higher the knot reads
+    tight 1.4 mm from the ring, an air knot (it seats at 0.40 mm after); the last stage run on to
+    (-30, 4, 96) and (85, 6, 95) mm breaks the strand (17.7 N)."""
+    left, right, scissors = wound_on_jaws(long_strand_throw(hold=0.0), (0.0299, -0.0178, 0.141), sense=+1)
+    take = (0.0359, -0.0197, 0.0844)   # the jaws' tip, 2.2 mm below the tail 3.75 mm from its end
+    behind, standoff = 0.006, 0.010
+    level, down = left.q, jaws_down_holding_thread_along(-0.541)   # across the tail's heading
+    turn = qmul(down, qconj(level))
+    stand = (take[0], take[1], take[2] + standoff)
+    wrap = (stand[0], stand[1], stand[2] + behind)
+    # 12. both lowered level
+    shift = tuple(along(wrap, rotate(level, (1, 0, 0)), behind)[i] - left.pos[i] for i in range(3))
+    for tr in (left, right):
+        tr.move(3.0, pos=along(tr.pos, shift, 1.0))
+    # 13. turned about the wrap's centre, in two halves
+    half = qpow(turn, 0.5)
+    arm = tuple(right.pos[i] - wrap[i] for i in range(3))
+    left.move(1.0, pos=along(wrap, rotate(qmul(half, level), (1, 0, 0)), behind), q=qmul(half, level), stop=False)
+    left.move(1.0, pos=stand, q=down)
+    right.move(1.0, pos=along(wrap, rotate(half, arm), 1.0), stop=False)
+    right.move(1.0, pos=along(wrap, rotate(turn, arm), 1.0))
+    right.hold(left.t)
+    # 14. the tail taken
+    left.move(0.3, jaw=OPEN)
+    left.move(1.0, pos=take)
+    left.move(0.2, jaw=CLOSED)
+    left.move(0.2)
+    right.hold(left.t)
+    # 15. the right below the tip, then the end drawn through the wrap
+    out = (right.pos[0] - take[0], right.pos[1] - take[1])
+    out = (out[0] / math.hypot(*out), out[1] / math.hypot(*out), 0.0)
+    right.move(1.5, pos=along(right.pos, (0.0214, -0.004, -0.020), 1.0))
+    left.hold(right.t)
+    left.move(2.0, pos=along(left.pos, (0, 0, 1), 0.025))
+    right.move(2.0, pos=along(along(right.pos, out, 0.005), (0, 0, 1), -0.003))
+    # 16. the throw tightened: the tail brought back over the knot to -x, the strand led off to +x,
+    #     then both drawn apart low over the dome (the hands uncrossed, as a square knot is drawn)
+    return pulled((left, right, scissors), SECOND_TIGHTENING, hold=2.0)
+
+
+SECOND_TIGHTENING = [(3.0, (0.000, 0.003, 0.110), (0.065, 0.000, 0.092)),
+                     (3.0, (-0.020, 0.004, 0.095), (0.075, 0.005, 0.093)),
+                     (1.5, (-0.025, 0.004, 0.092), (0.078, 0.005, 0.092))]
 
 
 def second_throw_wrap(behind=0.004):
@@ -378,6 +497,7 @@ TRAJECTORIES = {
     "cut-tails": (cut_tails, "first throw tightened on the eyelets, then both tails cut", 240),
     "second-throw-wrap": (second_throw_wrap, "first throw tightened, then a second throw's wrap (a probe base)", 240),
     "second-throw-take": (second_throw_take, "first throw tightened, a second throw's wrap and the tail taken (a probe base)", 240),
+    "second-throw": (tied_second_throw, "first throw tightened with a longer strand, then a second throw tied on the left's jaws (a probe base)", 240),
     "long-strand-throw": (long_strand_throw, "first throw tightened with a longer strand and a shorter tail (a probe base)", 240),
 }
 
