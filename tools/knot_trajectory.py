@@ -383,12 +383,12 @@ def tied_second_throw():
     stand = (take[0], take[1], take[2] + standoff)
     wrap = (stand[0], stand[1], stand[2] + behind)
     # 12. both lowered level
-    shift = tuple(along(wrap, rotate(level, (1, 0, 0)), behind)[i] - left.pos[i] for i in range(3))
+    shift = along(along(wrap, rotate(level, (1, 0, 0)), behind), left.pos, -1.0)
     for tr in (left, right):
         tr.move(3.0, pos=along(tr.pos, shift, 1.0))
     # 13. turned about the wrap's centre, in two halves
     half = qpow(turn, 0.5)
-    arm = tuple(right.pos[i] - wrap[i] for i in range(3))
+    arm = along(right.pos, wrap, -1.0)
     left.move(1.0, pos=along(wrap, rotate(qmul(half, level), (1, 0, 0)), behind), q=qmul(half, level), stop=False)
     left.move(1.0, pos=stand, q=down)
     right.move(1.0, pos=along(wrap, rotate(half, arm), 1.0), stop=False)
@@ -401,8 +401,8 @@ def tied_second_throw():
     left.move(0.2)
     right.hold(left.t)
     # 15. the right below the tip, then the end drawn through the wrap
-    out = (right.pos[0] - take[0], right.pos[1] - take[1])
-    out = (out[0] / math.hypot(*out), out[1] / math.hypot(*out), 0.0)
+    dx, dy = right.pos[0] - take[0], right.pos[1] - take[1]
+    out = (dx / math.hypot(dx, dy), dy / math.hypot(dx, dy), 0.0)   # away from the jaws, level
     right.move(1.5, pos=along(right.pos, (0.0214, -0.004, -0.020), 1.0))
     left.hold(right.t)
     left.move(2.0, pos=along(left.pos, (0, 0, 1), 0.025))
