@@ -10,6 +10,7 @@ scripted trajectories (exercises/trajectory.h).
     python3 tools/knot_trajectory.py second-throw-take /tmp/second-throw-take.yaml   (a probe base)
     python3 tools/knot_trajectory.py long-strand-throw /tmp/long-strand-throw.yaml   (a probe base)
     python3 tools/knot_trajectory.py second-throw /tmp/second-throw.yaml             (a probe base)
+    python3 tools/knot_trajectory.py third-throw /tmp/third-throw.yaml               (a probe base)
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
 eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
@@ -54,6 +55,10 @@ The second throw (a probe base) goes on from it with the textbook instrument tie
 the strand once round the left's level jaws, the left turns them down onto the tail's end, takes
 it and draws it back up through the wrap: a right-handed throw on the left-handed first, a square
 knot, then drawn tight on the eyelets with the hands uncrossed.
+
+The third throw (a probe base) goes on from it with the second's tie mirrored, wound low and small
+for the 69 mm of strand left, and the tail taken by the level jaws pushed along their axis: a
+left-handed throw, a square knot of three throws, loose; drawn to 18 r so far (README).
 
 The knot recogniser reads the throw from the thread as it forms; each script is run at the
 segments its file's header gives (120, or 240 to tighten: at 120 a knot drawn tight passes
@@ -290,32 +295,29 @@ def long_strand_throw(hold=1.0):
     return pulled(retaken_throw(pull=0.025, take=(0.01603, 0.00191, 0.08857), across=0.995), stages, hold)
 
 
-def wound_on_jaws(tracks, tip, sense=-1, behind=0.004):
+def wound_on_jaws(tracks, tip, sense=-1, behind=0.004, grip=0.023, roll=math.pi / 4, under=None):
     """The textbook instrument tie's wrap (README, "Not done yet"). The left lets the tail go and
     points its jaws along -y with their tip at `tip`; the right, facing them (pointing +y, so that
-    its body never sweeps round the left's), circles the left jaws' axis at 23 mm, the swage
+    its body never sweeps round the left's), circles the left jaws' axis at `grip`, the swage
     `behind` the left's tip [m], through a whole turn and twice the lead: the strand winds once
-    round the left jaws. `sense` -1 circles clockwise seen along +y, the needle held so that the
-    swage lies straight inwards from the grip, 13 mm from the axis. +1 circles the other way and
-    comes to the orbit's start under the jaws (over them the strand lies on the jaws against the
-    orbit, and dragged over them it pulls the first throw off the ring), with the needle rolled so
-    that the swage lies 7 mm inwards and 7 mm ahead of the grip (straight in, the first throw is
-    lifted 6.8 mm off the ring as the jaws come down and they take nothing)."""
+    round the left jaws. `sense` -1 circles clockwise seen along +y, +1 the other way. `roll` turns
+    the needle about the right's axis from pointing its swage ahead along the orbit (pi/2) to
+    inwards (0): pi/4 puts the swage straight in, 13 mm from the axis at 23 mm. Without `under`
+    the right comes to the orbit's start over the jaws; `under` = (x, depth, depth at the start)
+    brings it from x under them and up (for sense +1, over them the strand lies on the jaws against
+    the orbit, and dragged over them it pulls the first throw off the ring)."""
     left, right, scissors = tracks
     # the needle sits 4 mm behind the right's tip
     centre = (tip[0], tip[1] + behind + 0.004, tip[2])
     knot = (-0.0030, 0.0012, 0.0953)   # where the tightened throw's knot lies (README)
-    grip, lead, period = 0.023, 0.6, 5.0
+    lead, period = 0.6, 5.0
 
     def right_pose(a):
         u = (math.cos(a), 0.0, math.sin(a))
         t = (-math.sin(a), 0.0, math.cos(a))
-        if sense < 0:
-            s = 1 / math.sqrt(2)   # the jaws' y and z at 45 degrees put the swage straight in
-            y = tuple(s * (u[i] + t[i]) for i in range(3))
-            z = tuple(s * (u[i] - t[i]) for i in range(3))
-        else:
-            y, z = u, tuple(-c for c in t)
+        c, s = math.cos(roll), math.sin(roll)
+        y = tuple(c * u[i] + s * t[i] for i in range(3))
+        z = tuple(s * u[i] - c * t[i] for i in range(3))
         return tuple(centre[i] + grip * u[i] for i in range(3)), quat((0.0, 1.0, 0.0), y, z)
 
     # 9. the left lets the tail go, rises, closes and goes over the tail
@@ -326,13 +328,14 @@ def wound_on_jaws(tracks, tip, sense=-1, behind=0.004):
     # 10. the right to the orbit's start, `lead` short of (or past) the point opposite the knot
     a0 = math.atan2(knot[2] - centre[2], knot[0] - centre[0]) - math.pi - sense * lead
     start, q0 = right_pose(a0)
-    if sense < 0:   # up, over the jaws and down
+    if under is None:   # up, over the jaws and down
         right.move(1.2, pos=(-0.030, centre[1], max(0.150, tip[2] + 0.024)), stop=False)
         right.move(1.2, pos=(start[0], centre[1], max(0.158, tip[2] + 0.032)), q=q0, stop=False)
         right.move(0.8, pos=start)
-    else:           # under the jaws and up
-        right.move(1.2, pos=(-0.030, centre[1], tip[2] - 0.031), stop=False)
-        right.move(1.2, pos=(start[0] + 0.005, centre[1], tip[2] - 0.026), q=q0, stop=False)
+    else:               # under the jaws and up
+        x, depth, depth_at_start = under
+        right.move(1.2, pos=(x, centre[1], tip[2] - depth), stop=False)
+        right.move(1.2, pos=(start[0] + 0.005 * sense, centre[1], tip[2] - depth_at_start), q=q0, stop=False)
         right.move(1.2, pos=start)
     right.hold(left.t)
     left.hold(right.t)
@@ -352,7 +355,7 @@ def wrapped_second_throw(behind=0.004):
     return wound_on_jaws(pulled(retaken_throw(), TIGHTENING, hold=0.0), (0.0299, -0.0178, 0.126), behind=behind)
 
 
-def tied_second_throw():
+def tied_second_throw(hold=2.0):
     """The second throw, an instrument tie on the long-strand throw (a probe base; README, "Not done
     yet"): the wrap wound the other way round the left's level jaws 45 mm above the tail, then the
     jaws brought down onto the tail's end pointing down, so that the knot lies behind the wrap (on
@@ -375,7 +378,8 @@ def tied_second_throw():
     most after the first throw's tightening. With the second stage 5 mm higher the knot reads
     tight 1.4 mm from the ring, an air knot (it seats at 0.40 mm after); the last stage run on to
     (-30, 4, 96) and (85, 6, 95) mm breaks the strand (17.7 N)."""
-    left, right, scissors = wound_on_jaws(long_strand_throw(hold=0.0), (0.0299, -0.0178, 0.141), sense=+1)
+    left, right, scissors = wound_on_jaws(long_strand_throw(hold=0.0), (0.0299, -0.0178, 0.141), sense=+1, roll=0.0,
+                                          under=(-0.030, 0.031, 0.026))
     take = (0.0359, -0.0197, 0.0844)   # the jaws' tip, 2.2 mm below the tail 3.75 mm from its end
     behind, standoff = 0.006, 0.010
     level, down = left.q, jaws_down_holding_thread_along(-0.541)   # across the tail's heading
@@ -409,12 +413,63 @@ def tied_second_throw():
     right.move(2.0, pos=along(along(right.pos, out, 0.005), (0, 0, 1), -0.003))
     # 16. the throw tightened: the tail brought back over the knot to -x, the strand led off to +x,
     #     then both drawn apart low over the dome (the hands uncrossed, as a square knot is drawn)
-    return pulled((left, right, scissors), SECOND_TIGHTENING, hold=2.0)
+    return pulled((left, right, scissors), SECOND_TIGHTENING, hold)
 
 
 SECOND_TIGHTENING = [(3.0, (0.000, 0.003, 0.110), (0.065, 0.000, 0.092)),
                      (3.0, (-0.020, 0.004, 0.095), (0.075, 0.005, 0.093)),
                      (1.5, (-0.025, 0.004, 0.092), (0.078, 0.005, 0.092))]
+
+
+# 21. the third throw drawn: the tail back over the knot to +x, the strand led off to -x, low over
+#     the dome (the second's tightening mirrored), then the strand alone drawn on
+THIRD_TIGHTENING = [(3.0, (0.000, 0.003, 0.110), (-0.045, -0.005, 0.100)),
+                    (3.0, (0.020, 0.004, 0.095), (-0.055, 0.000, 0.095)),
+                    (1.5, (0.025, 0.004, 0.092), (-0.058, 0.000, 0.093)),
+                    (4.5, (0.025, 0.004, 0.092), (-0.067, 0.000, 0.091))]
+
+
+def tied_third_throw(stages=THIRD_TIGHTENING, hold=2.0):
+    """The third throw, the second's tie mirrored on the square knot (a probe base; README, "Not done
+    yet"): the tail now lies along -x and only 69 mm of strand is left from the knot to the swage,
+    so the wrap is wound low (the jaws' tip 22 mm above the knot) and small (the grip circling at
+    19 mm), and the jaws take the tail level instead of turning down onto it. Steps:
+    17. the wrap, clockwise seen along +y (the second throw's mirror, for a left-handed throw), the
+        right coming from +x under the jaws with the needle's swage ahead of its grip;
+    18. both drivers lowered together until the left's tip is level with the tail, 3.75 mm from its
+        end and 8 mm behind it along the jaws' axis (level jaws open up and down, across the tail);
+    19. the jaws opened and pushed on 11 mm along their axis so that the tail lies in their mouth
+        (turned down onto it they press it 10 mm down and close on nothing), then closed;
+    20. the strand's leg led ahead of and below the jaws' tip, and the jaws drawn back 25 mm along
+        their axis: the wrap slides off their tip onto the tail and the end comes through it;
+    21. the throw drawn with `stages` (pulled()).
+    A left-handed single throw on the square knot (determinant 27) from 81.5 s, loose at 116
+    thread radii, the knot lifted 7.2 mm off the ring by the draw; drawn to 18.4 r, 3.7 mm from the
+    ring at 1.5 N, and steady there: not tight yet. Drawn further, the knot is read as a granny of
+    two throws, then as none, with the determinant still 27 (README, "Not done yet")."""
+    left, right, scissors = wound_on_jaws(tied_second_throw(hold=0.0), (-0.0192, 0.0039, 0.118), grip=0.019,
+                                          roll=math.pi / 2, under=(0.040, 0.011, 0.009))
+    take = (-0.0254, 0.0024, 0.0978)   # the tail 3.75 mm from its end as the jaws come to it
+    back, past = 0.008, 0.003
+    # 18. both lowered beside the tail
+    shift = along((take[0], take[1] + back, take[2]), left.pos, -1.0)
+    for tr in (left, right):
+        tr.move(3.0, pos=along(tr.pos, shift, 1.0))
+    left.move(0.3, jaw=OPEN)
+    right.hold(left.t)
+    # 19. pushed on over the tail and closed
+    push = (0.0, -(back + past), 0.0)
+    for tr in (left, right):
+        tr.move(1.0, pos=along(tr.pos, push, 1.0))
+    left.move(0.2, jaw=CLOSED)
+    left.move(0.2)
+    right.hold(left.t)
+    # 20. the strand led ahead of the tip, the end drawn through the wrap
+    right.move(1.5, pos=along(right.pos, (-0.005, -0.012, -0.005), 1.0))
+    left.hold(right.t)
+    left.move(2.0, pos=along(left.pos, (0, 1, 0), 0.025))
+    right.move(2.0, pos=along(right.pos, (0.0, -0.005, -0.003), 1.0))
+    return pulled((left, right, scissors), stages, hold)
 
 
 def second_throw_wrap(behind=0.004):
@@ -498,6 +553,7 @@ TRAJECTORIES = {
     "second-throw-wrap": (second_throw_wrap, "first throw tightened, then a second throw's wrap (a probe base)", 240),
     "second-throw-take": (second_throw_take, "first throw tightened, a second throw's wrap and the tail taken (a probe base)", 240),
     "second-throw": (tied_second_throw, "first throw tightened with a longer strand, then a second throw tied on the left's jaws (a probe base)", 240),
+    "third-throw": (tied_third_throw, "square knot tied with a longer strand, then a third throw tied on the left's jaws (a probe base)", 240),
     "long-strand-throw": (long_strand_throw, "first throw tightened with a longer strand and a shorter tail (a probe base)", 240),
 }
 
