@@ -14,3 +14,7 @@ endfunction()
 add_subdirectory(engine)
 add_subdirectory(exercises)
 add_subdirectory(app)
+
+# The shipped knot trajectories regenerate byte for byte from tools/knot_trajectory.py.
+add_test(NAME tools.knot_trajectory_regenerates
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/regenerate_trajectories.sh ${PROJECT_SOURCE_DIR})

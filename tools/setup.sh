@@ -10,7 +10,7 @@ suturesim_packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev libassimp-dev libgtest-dev libbenchmark-dev
   libglfw3-dev libimgui-dev libstb-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  ffmpeg xvfb xauth gnuplot-nox
+  ffmpeg xvfb xauth gnuplot-nox python3
 )
 
 suturesim_install_packages() {
