@@ -301,8 +301,9 @@ def wound_on_jaws(tracks, tip, sense=-1, behind=0.004, grip=0.023, roll=math.pi 
     its body never sweeps round the left's), circles the left jaws' axis at `grip`, the swage
     `behind` the left's tip [m], through a whole turn and twice the lead: the strand winds once
     round the left jaws. `sense` -1 circles clockwise seen along +y, +1 the other way. `roll` turns
-    the needle about the right's axis from pointing its swage ahead along the orbit (pi/2) to
-    inwards (0): pi/4 puts the swage straight in, 13 mm from the axis at 23 mm. Without `under`
+    the needle about the right's axis: pi/4 puts the swage straight inwards from the grip (13 mm
+    from the axis at 23 mm), 0 and pi/2 half way between inwards and ahead along the orbit for
+    `sense` +1 and -1 (7 mm in, 7 mm ahead). Without `under`
     the right comes to the orbit's start over the jaws; `under` = (x, depth, depth at the start)
     brings it from x under them and up (for sense +1, over them the strand lies on the jaws against
     the orbit, and dragged over them it pulls the first throw off the ring)."""
