@@ -123,6 +123,12 @@ def along(p, d, f):
     return tuple(p[i] + f * d[i] for i in range(3))
 
 
+def moved_together(tracks, dt, d):
+    """Each track's tip moved by d [m] in dt [s], as one hand."""
+    for tr in tracks:
+        tr.move(dt, pos=along(tr.pos, d, 1.0))
+
+
 def jaws_down_holding_wire_along_y():
     """Jaws pointing down (local x = -z), opening along x: a needle's wire along y lies across them."""
     return quat((0, 0, -1), (0, 1, 0), (1, 0, 0))
@@ -303,10 +309,10 @@ def wound_on_jaws(tracks, tip, sense=-1, behind=0.004, grip=0.023, roll=math.pi 
     round the left jaws. `sense` -1 circles clockwise seen along +y, +1 the other way. `roll` turns
     the needle about the right's axis: pi/4 puts the swage straight inwards from the grip (13 mm
     from the axis at 23 mm), 0 and pi/2 half way between inwards and ahead along the orbit for
-    `sense` +1 and -1 (7 mm in, 7 mm ahead). Without `under`
-    the right comes to the orbit's start over the jaws; `under` = (x, depth, depth at the start)
-    brings it from x under them and up (for sense +1, over them the strand lies on the jaws against
-    the orbit, and dragged over them it pulls the first throw off the ring)."""
+    `sense` +1 and -1 (7 mm in, 7 mm ahead). Without `under` the right comes to the orbit's start
+    over the jaws; `under` = (x, depth, depth at the start) brings it from x under them and up (for
+    sense +1, over them the strand lies on the jaws against the orbit, and dragged over them it
+    pulls the first throw off the ring)."""
     left, right, scissors = tracks
     # the needle sits 4 mm behind the right's tip
     centre = (tip[0], tip[1] + behind + 0.004, tip[2])
@@ -319,7 +325,7 @@ def wound_on_jaws(tracks, tip, sense=-1, behind=0.004, grip=0.023, roll=math.pi 
         c, s = math.cos(roll), math.sin(roll)
         y = tuple(c * u[i] + s * t[i] for i in range(3))
         z = tuple(s * u[i] - c * t[i] for i in range(3))
-        return tuple(centre[i] + grip * u[i] for i in range(3)), quat((0.0, 1.0, 0.0), y, z)
+        return along(centre, u, grip), quat((0.0, 1.0, 0.0), y, z)
 
     # 9. the left lets the tail go, rises, closes and goes over the tail
     left.move(0.3, jaw=OPEN)
@@ -389,8 +395,7 @@ def tied_second_throw(hold=2.0):
     wrap = (stand[0], stand[1], stand[2] + behind)
     # 12. both lowered level
     shift = along(along(wrap, rotate(level, (1, 0, 0)), behind), left.pos, -1.0)
-    for tr in (left, right):
-        tr.move(3.0, pos=along(tr.pos, shift, 1.0))
+    moved_together((left, right), 3.0, shift)
     # 13. turned about the wrap's centre, in two halves
     half = qpow(turn, 0.5)
     arm = along(right.pos, wrap, -1.0)
@@ -455,14 +460,12 @@ def tied_third_throw(stages=THIRD_TIGHTENING, hold=2.0):
     back, past = 0.008, 0.003
     # 18. both lowered beside the tail
     shift = along((take[0], take[1] + back, take[2]), left.pos, -1.0)
-    for tr in (left, right):
-        tr.move(3.0, pos=along(tr.pos, shift, 1.0))
+    moved_together((left, right), 3.0, shift)
     left.move(0.3, jaw=OPEN)
     right.hold(left.t)
     # 19. pushed on over the tail and closed
     push = (0.0, -(back + past), 0.0)
-    for tr in (left, right):
-        tr.move(1.0, pos=along(tr.pos, push, 1.0))
+    moved_together((left, right), 1.0, push)
     left.move(0.2, jaw=CLOSED)
     left.move(0.2)
     right.hold(left.t)
@@ -496,12 +499,10 @@ def second_throw_take():
     left, right, scissors = wrapped_second_throw()
     crossing = (0.0299, -0.0195, 0.0890)   # where the tail crossed under the jaws' axis (probed)
     shift = (crossing[0] - left.pos[0], crossing[1] + 0.010 - left.pos[1], crossing[2] - left.pos[2])
-    for tr in (left, right):
-        tr.move(1.5, pos=tuple(tr.pos[i] + shift[i] for i in range(3)))
+    moved_together((left, right), 1.5, shift)
     left.move(0.3, jaw=0.3)
     right.hold(left.t)
-    for tr in (left, right):
-        tr.move(1.0, pos=(tr.pos[0], tr.pos[1] - 0.012, tr.pos[2]))
+    moved_together((left, right), 1.0, (0.0, -0.012, 0.0))
     left.move(0.3, jaw=CLOSED)
     left.move(0.2)
     right.hold(left.t)
