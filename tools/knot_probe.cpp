@@ -10,15 +10,16 @@
 //
 // and for each forks a child that plays SCRIPT from FORK_TIME to END [s] and writes OUT: the knot
 // as read every 0.25 s (class, throws with hand, D for double, and turns; the determinant of the
-// thread closed at infinity, 3 for a half knot, 9 for two single throws; tightness in thread radii,
-// ring distance, ring linking, loops, tension now and the peak since the last line, contact force
-// on each instrument, the deepest overlaps of strands and of the thread in a shape and the most
-// substeps of a step since the last line), the exercise's events, each step in numerical trouble
-// (which kind, its substeps and peak tension), each break and each grasp, release, drop and cut as
-// it happens, the outcome, every thread node and the instruments' poses. With a box (centre CX CY
-// CZ, half size HALF [m]) it renders it from above, the front and the side at each T and at END, to
-// OUT.T.top.png and so on, and writes the nodes and poses at each T too (a STATE line heads each
-// set: where the tail lay as the jaws came to it). SCRIPT must have BASE's keyframes up to
+// thread closed at infinity, 3 for a half knot, 9 for two single throws, and its signature, +2 for
+// a left half knot, "(misread)" when the throws read do not make that knot; tightness in thread
+// radii, ring distance, ring linking, loops, tension now and the peak since the last line, contact
+// force on each instrument, the deepest overlaps of strands and of the thread in a shape and the
+// most substeps of a step since the last line), the exercise's events, each step in numerical
+// trouble (which kind, its substeps and peak tension), each break and each grasp, release, drop and
+// cut as it happens, the outcome, every thread node and the instruments' poses. With a box (centre
+// CX CY CZ, half size HALF [m]) it renders it from above, the front and the side at each T and at
+// END, to OUT.T.top.png and so on, and writes the nodes and poses at each T too (a STATE line heads
+// each set: where the tail lay as the jaws came to it). SCRIPT must have BASE's keyframes up to
 // FORK_TIME (a spline also reads the keys after them: fork at the last key two scripts share but
 // one). Children run side by side; "quit" waits for them.
 // Why: at 240 segments a session plays 3 to 7 simulated seconds a minute, so trying an ending
@@ -102,8 +103,9 @@ void logReading(FILE* out, const FrsDomeKnotExercise& ex, double tension, double
   std::fprintf(out, "%.2f %s n=%zu", ex.world().time(), engine::surgicalKnotClassName(k.knotClass), k.throws.size());
   for (const engine::Throw& t : k.throws)
     std::fprintf(out, " [%c%s %.2f]", t.handedness == engine::Handedness::Left ? 'L' : 'R', t.isDouble ? "D" : "", t.turns);
-  std::fprintf(out, " det=%lld tight=%.1f ring=%.2fmm link=%d loops=%zu T=%.2f peak=%.2f force",
-               static_cast<long long>(k.topology.determinant), k.tightness, k.ringDistance * 1e3, k.ringLinkingNumber,
+  std::fprintf(out, " det=%lld sig=%d%s tight=%.1f ring=%.2fmm link=%d loops=%zu T=%.2f peak=%.2f force",
+               static_cast<long long>(k.topology.determinant), k.topology.signature,
+               k.throwsMatchTopology ? "" : " (misread)", k.tightness, k.ringDistance * 1e3, k.ringLinkingNumber,
                k.loops.size(), tension, peak);
   for (int id : ex.instruments()) std::fprintf(out, " %.2f", ex.world().instrument(id).contactForce);
   std::fprintf(out, " deep=%.1f/%.1fum sub=%d\n", deep.thread * 1e6, deep.shape * 1e6, deep.substeps);

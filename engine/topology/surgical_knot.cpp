@@ -82,6 +82,17 @@ const char* surgicalKnotClassName(SurgicalKnotClass c) {
   return "none";
 }
 
+KnotInvariants throwInvariants(const std::vector<Throw>& throws) {
+  KnotInvariants k;
+  for (const Throw& t : throws) {
+    const int m = t.isDouble ? 5 : 3;
+    k.determinant *= m;
+    k.signature += t.handedness == Handedness::Right ? -(m - 1) : m - 1;
+  }
+  k.type = classifyKnot(k.determinant, k.signature);
+  return k;
+}
+
 SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const std::vector<Vec3>& ring,
                                        const SurgicalKnotOptions& options) {
   assert(thread.size() >= 2);
@@ -236,6 +247,8 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     wraps.push_back(u);
     a0 = std::min(a0, w.a0), a1 = std::max(a1, w.a1), b0 = std::min(b0, w.b0), b1 = std::max(b1, w.b1);
   }
+
+  r.throwsMatchTopology = throwInvariants(r.throws).sameKnot(r.topology);
 
   if (r.throws.size() == 1) {
     r.knotClass = r.throws[0].isDouble ? SurgicalKnotClass::DoubleThrow : SurgicalKnotClass::HalfKnot;

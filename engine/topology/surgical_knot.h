@@ -67,6 +67,10 @@ struct SurgicalKnotReport {
   std::vector<ThreadLoop> loops;
   int strayCrossings = 0;  ///< leg crossings in runs that wind less than minThrowTurns
   KnotInvariants topology;  ///< of the thread closed at infinity
+  // The throws read make the thread's own knot (throwInvariants(throws).sameKnot(topology)). Not,
+  // when a pulled knot is flattened so that a throw's two strands link less than minThrowTurns
+  // (README, "Not done yet"): then the reading misses throws that the topology still holds.
+  bool throwsMatchTopology = true;
   KnotDiagram diagram;      ///< the diagram of the closed thread everything was read from
 
   bool hasRing = false;
@@ -82,6 +86,11 @@ struct SurgicalKnotReport {
   Real centerRingDistance = 0; ///< from the knot's centroid to the ring [m]
   bool airKnot = false;        ///< through the ring, knotted, but not seated on it
 };
+
+// The knot a row of throws ties in the thread closed at infinity: the connected sum of their (2, m)
+// torus knots, m = 3 half twists for a single throw (a trefoil) or 5 for a double, so determinant
+// the product of the m and signature the sum of -(m - 1) for a right-handed throw, m - 1 for a left.
+KnotInvariants throwInvariants(const std::vector<Throw>& throws);
 
 // The knot in an open thread polyline (e.g. threadCenterline), with the closed polyline of the ring
 // it passes through (empty for none).

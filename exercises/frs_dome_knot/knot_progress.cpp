@@ -78,9 +78,17 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
   if (threaded != threaded_) emit(out, t, threaded ? KnotEventKind::Threaded : KnotEventKind::Unthreaded);
   threaded_ = threaded;
 
+  // A reading whose throws do not make the thread's own knot, while that knot is still the
+  // accepted one's, misreads it: a knot pulled flat reads fewer throws than it holds (README, "Not
+  // done yet"), and the thread cannot pass through itself, so nothing changed. The accepted knot
+  // stands as last read, and the missed throws' wraps are not taken for loops.
+  const bool misread =
+      !o.knot.throwsMatchTopology && knot_.throwsMatchTopology && o.knot.topology.sameKnot(knot_.topology);
   // Another knot is accepted once read for throwHoldTime on end (its readings restart the wait
   // when they change); a reading of the accepted one refreshes it and ends the wait.
-  if (sameKnot(o.knot, knot_)) {
+  if (misread) {
+    newKnotSince_.reset();
+  } else if (sameKnot(o.knot, knot_)) {
     knot_ = o.knot;
     newKnotSince_.reset();
   } else {
@@ -103,7 +111,7 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
   reading_ = o.knot;
 
   // New loops count once they have been read for loopHoldTime on end; fewer lower the count.
-  const std::size_t loops = o.knot.loops.size();
+  const std::size_t loops = misread ? loopCount_ : o.knot.loops.size();
   if (loops <= loopCount_) {
     loopCount_ = loops;
     newLoopsSince_.reset();

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+#include <string>
+
 #include "engine/thread/initial_shape.h"
 #include "engine/thread/thread.h"
 #include "engine/topology/knot_curves.h"
@@ -67,6 +71,9 @@ void expectThrows(const SurgicalKnotDef& def, SurgicalKnotClass cls, unsigned se
       const auto [det, sig] = expectedTopology(expected);
       EXPECT_EQ(r.topology.determinant, det);
       EXPECT_EQ(r.topology.signature, sig);
+      EXPECT_EQ(throwInvariants(r.throws).determinant, det);
+      EXPECT_EQ(throwInvariants(r.throws).signature, sig);
+      EXPECT_TRUE(r.throwsMatchTopology);
     }
   }
 }
@@ -243,6 +250,51 @@ TEST(SurgicalKnot, ThreadCenterlineOfAnOverhandKnot) {
   EXPECT_EQ(r.knotClass, SurgicalKnotClass::HalfKnot);
   ASSERT_EQ(r.throws.size(), 1u);
   EXPECT_EQ(r.throws[0].handedness, r.topology.signature < 0 ? Handedness::Right : Handedness::Left);
+}
+
+// The nodes of a simulated thread (tests/engine/topology/data: x y z a line, # comments).
+std::vector<Vec3> nodesFromFile(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path;
+  std::vector<Vec3> nodes;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    Vec3 x;
+    s >> x.x() >> x.y() >> x.z();
+    nodes.push_back(x);
+  }
+  return nodes;
+}
+
+// A square knot of three throws (left, right, left) pulled until it lies flat, from the simulation
+// (README, "Not done yet": the third throw). Half a second apart the thread's own knot is the same,
+// three trefoils of signature +2 (the strands never pass through each other), but the middle
+// throw's strands, which linked about a turn, then link less than the 0.9 a throw needs, and the
+// reading loses it: the report says so instead of passing the granny of two throws off as the
+// thread's knot.
+// The ring is the stand-in for the tissue between the two eyelets, the nodes' polyline the thread.
+TEST(SurgicalKnot, FlattenedSquareKnotReadsFewerThrowsThanItTies) {
+  std::vector<Vec3> ring;
+  for (int k = 0; k < 48; ++k) {
+    const Real a = 2 * kPi * k / 48;
+    ring.emplace_back(0.0, 0.003 * std::cos(a), 0.0933 + 0.003 * std::sin(a));
+  }
+  const std::string data = "tests/engine/topology/data/third-throw-pulled-";
+  const SurgicalKnotReport before = analyzeSurgicalKnot(nodesFromFile(data + "94.0s.txt"), ring);
+  const SurgicalKnotReport after = analyzeSurgicalKnot(nodesFromFile(data + "94.5s.txt"), ring);
+  for (const SurgicalKnotReport* r : {&before, &after}) {
+    EXPECT_EQ(r->topology.determinant, 27);
+    EXPECT_EQ(r->topology.signature, 2);
+    EXPECT_EQ(std::abs(r->ringLinkingNumber), 1);
+  }
+  EXPECT_EQ(before.knotClass, SurgicalKnotClass::Square) << surgicalKnotClassName(before.knotClass);
+  ASSERT_EQ(before.throws.size(), 3u);
+  EXPECT_TRUE(before.throwsMatchTopology);
+  EXPECT_EQ(after.knotClass, SurgicalKnotClass::Granny) << surgicalKnotClassName(after.knotClass);
+  EXPECT_EQ(after.throws.size(), 2u);
+  EXPECT_FALSE(after.throwsMatchTopology);
 }
 
 }  // namespace

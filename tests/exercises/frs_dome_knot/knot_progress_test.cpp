@@ -385,5 +385,44 @@ TEST(KnotProgress, AThrowMissedBrieflyIsNotUndone) {
   EXPECT_EQ(p.phase(), KnotPhase::Threaded);
 }
 
+// A square knot of three throws pulled flat reads as a granny of two for seconds while its thread
+// still ties the same three trefoils (README, "Not done yet"; engine test
+// SurgicalKnot.FlattenedSquareKnotReadsFewerThrowsThanItTies): such a reading, of a knot whose
+// topology has not changed, undoes nothing and counts its missed wraps as no loops, however long it
+// lasts; the same reading with the thread's knot changed too (a throw really gone) is accepted.
+TEST(KnotProgress, AReadingThatContradictsTheThreadsKnotUndoesNothing) {
+  const KnotScene s = setup(tightKnot({{1, false}, {1, true}, {1, false}}));
+  const KnotObservation square = observe(s, 0);
+  ASSERT_EQ(square.knot.knotClass, SurgicalKnotClass::Square);
+  ASSERT_TRUE(square.knot.throwsMatchTopology);
+  KnotObservation misread = square;
+  misread.knot.throws.erase(misread.knot.throws.begin() + 1);
+  misread.knot.knotClass = SurgicalKnotClass::Granny;
+  misread.knot.throwsMatchTopology = false;
+  misread.knot.loops.resize(2);
+  misread.knot.tightness = 30;
+  KnotProgress p;
+  p.update(straightThrough(s, 1.0));
+  hold(p, square, 1.05, 2.0);
+  ASSERT_EQ(count(p.events(), KnotEventKind::ThrowTied), 3);
+  ASSERT_TRUE(p.tight());
+  EXPECT_TRUE(hold(p, misread, 2.05, 5.0).empty());
+  EXPECT_EQ(p.lastReading().throws.size(), 2u);
+  EXPECT_EQ(p.acceptedKnot().knotClass, SurgicalKnotClass::Square);
+  EXPECT_EQ(p.acceptedKnot().throws.size(), 3u);
+  EXPECT_EQ(p.acceptedKnot().tightness, square.knot.tightness);
+  EXPECT_TRUE(p.tight());
+  EXPECT_EQ(p.loopsFormed(), 0);
+
+  KnotObservation untied = misread;
+  untied.knot.topology.determinant = 9;
+  untied.knot.topology.signature = 4;
+  untied.knot.throwsMatchTopology = true;
+  const std::vector<KnotEvent> e = hold(p, untied, 5.05, 5.05 + kHold);
+  EXPECT_EQ(count(e, KnotEventKind::ThrowUndone), 1);
+  EXPECT_EQ(count(e, KnotEventKind::KnotClass), 1);
+  EXPECT_EQ(p.acceptedKnot().knotClass, SurgicalKnotClass::Granny);
+}
+
 }  // namespace
 }  // namespace exercises
