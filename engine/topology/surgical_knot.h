@@ -67,9 +67,9 @@ struct SurgicalKnotReport {
   std::vector<ThreadLoop> loops;
   int strayCrossings = 0;  ///< leg crossings in runs that wind less than minThrowTurns
   KnotInvariants topology;  ///< of the thread closed at infinity
-  // The throws read make the thread's own knot (throwInvariants(throws).sameKnot(topology)). Not,
-  // when a pulled knot is flattened so that a throw's two strands link less than minThrowTurns
-  // (README, "Not done yet"): then the reading misses throws that the topology still holds.
+  // Whether the throws read make the thread's own knot (throwInvariants(throws).sameKnot(topology)).
+  // False when a knot pulled flat links a throw's two strands less than minThrowTurns (README,
+  // "Not done yet"): the reading then misses throws that the topology still holds.
   bool throwsMatchTopology = true;
   KnotDiagram diagram;      ///< the diagram of the closed thread everything was read from
 
