@@ -105,7 +105,7 @@ void logReading(FILE* out, const FrsDomeKnotExercise& ex, double tension, double
     std::fprintf(out, " [%c%s %.2f]", t.handedness == engine::Handedness::Left ? 'L' : 'R', t.isDouble ? "D" : "", t.turns);
   std::fprintf(out, " det=%lld sig=%d%s tight=%.1f ring=%.2fmm link=%d loops=%zu T=%.2f peak=%.2f force",
                static_cast<long long>(k.topology.determinant), k.topology.signature,
-               k.throwsMatchTopology ? "" : " (misread)", k.tightness, k.ringDistance * 1e3, k.ringLinkingNumber,
+               engine::throwsMatchTopology(k) ? "" : " (misread)", k.tightness, k.ringDistance * 1e3, k.ringLinkingNumber,
                k.loops.size(), tension, peak);
   for (int id : ex.instruments()) std::fprintf(out, " %.2f", ex.world().instrument(id).contactForce);
   std::fprintf(out, " deep=%.1f/%.1fum sub=%d\n", deep.thread * 1e6, deep.shape * 1e6, deep.substeps);

@@ -451,9 +451,9 @@ def tied_third_throw(stages=THIRD_TIGHTENING, hold=2.0):
     21. the throw drawn with `stages` (pulled()).
     A left-handed single throw on the square knot (determinant 27) from 81.5 s, loose at 116
     thread radii, the knot lifted 7.2 mm off the ring by the draw; drawn to 18.4 r, 3.7 mm from the
-    ring at 1.5 N, and steady there: not tight yet. Drawn further, by every pull tried, the middle
-    throw turns over at 1.7-3 N (a granny of two throws is read, then none, with the determinant
-    still 27; README, "Not done yet")."""
+    ring at 1.5 N, and steady there: not tight yet. Drawn further, by every pull tried, the knot
+    lies down flat and is misread (a granny of two throws, then none, while the thread's knot stays
+    three trefoils, determinant 27 and signature +2; README, "Not done yet")."""
     left, right, scissors = wound_on_jaws(tied_second_throw(hold=0.0), (-0.0192, 0.0039, 0.118), grip=0.019,
                                           roll=math.pi / 2, under=(0.040, 0.011, 0.009))
     take = (-0.0254, 0.0024, 0.0978)   # the tail 3.75 mm from its end as the jaws come to it

@@ -93,6 +93,10 @@ KnotInvariants throwInvariants(const std::vector<Throw>& throws) {
   return k;
 }
 
+bool throwsMatchTopology(const SurgicalKnotReport& report) {
+  return throwInvariants(report.throws).sameKnot(report.topology);
+}
+
 SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const std::vector<Vec3>& ring,
                                        const SurgicalKnotOptions& options) {
   assert(thread.size() >= 2);
@@ -247,8 +251,6 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     wraps.push_back(u);
     a0 = std::min(a0, w.a0), a1 = std::max(a1, w.a1), b0 = std::min(b0, w.b0), b1 = std::max(b1, w.b1);
   }
-
-  r.throwsMatchTopology = throwInvariants(r.throws).sameKnot(r.topology);
 
   if (r.throws.size() == 1) {
     r.knotClass = r.throws[0].isDouble ? SurgicalKnotClass::DoubleThrow : SurgicalKnotClass::HalfKnot;

@@ -67,10 +67,6 @@ struct SurgicalKnotReport {
   std::vector<ThreadLoop> loops;
   int strayCrossings = 0;  ///< leg crossings in runs that wind less than minThrowTurns
   KnotInvariants topology;  ///< of the thread closed at infinity
-  // Whether the throws read make the thread's own knot (throwInvariants(throws).sameKnot(topology)).
-  // False when a knot pulled flat links a throw's two strands less than minThrowTurns (README,
-  // "Not done yet"): the reading then misses throws that the topology still holds.
-  bool throwsMatchTopology = true;
   KnotDiagram diagram;      ///< the diagram of the closed thread everything was read from
 
   bool hasRing = false;
@@ -91,6 +87,11 @@ struct SurgicalKnotReport {
 // torus knots, m = 3 half twists for a single throw (a trefoil) or 5 for a double, so determinant
 // the product of the m and signature the sum of -(m - 1) for a right-handed throw, m - 1 for a left.
 KnotInvariants throwInvariants(const std::vector<Throw>& throws);
+
+// Whether the throws read make the thread's own knot. Not when a knot pulled flat links a throw's
+// two strands less than minThrowTurns (README, "Not done yet"): the reading then misses throws
+// that the topology still holds.
+bool throwsMatchTopology(const SurgicalKnotReport& report);
 
 // The knot in an open thread polyline (e.g. threadCenterline), with the closed polyline of the ring
 // it passes through (empty for none).

@@ -82,8 +82,8 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
   // accepted one's, misreads it: a knot pulled flat reads fewer throws than it holds (README, "Not
   // done yet"), and the thread cannot pass through itself, so nothing changed. The accepted knot
   // stands as last read, and the missed throws' wraps are not taken for loops.
-  const bool misread =
-      !o.knot.throwsMatchTopology && knot_.throwsMatchTopology && o.knot.topology.sameKnot(knot_.topology);
+  const bool misread = !engine::throwsMatchTopology(o.knot) && engine::throwsMatchTopology(knot_) &&
+                       o.knot.topology.sameKnot(knot_.topology);
   // Another knot is accepted once read for throwHoldTime on end (its readings restart the wait
   // when they change); a reading of the accepted one refreshes it and ends the wait.
   if (misread) {

@@ -73,7 +73,7 @@ void expectThrows(const SurgicalKnotDef& def, SurgicalKnotClass cls, unsigned se
       EXPECT_EQ(r.topology.signature, sig);
       EXPECT_EQ(throwInvariants(r.throws).determinant, det);
       EXPECT_EQ(throwInvariants(r.throws).signature, sig);
-      EXPECT_TRUE(r.throwsMatchTopology);
+      EXPECT_TRUE(throwsMatchTopology(r));
     }
   }
 }
@@ -291,10 +291,10 @@ TEST(SurgicalKnot, FlattenedSquareKnotReadsFewerThrowsThanItTies) {
   }
   EXPECT_EQ(before.knotClass, SurgicalKnotClass::Square) << surgicalKnotClassName(before.knotClass);
   ASSERT_EQ(before.throws.size(), 3u);
-  EXPECT_TRUE(before.throwsMatchTopology);
+  EXPECT_TRUE(throwsMatchTopology(before));
   EXPECT_EQ(after.knotClass, SurgicalKnotClass::Granny) << surgicalKnotClassName(after.knotClass);
   EXPECT_EQ(after.throws.size(), 2u);
-  EXPECT_FALSE(after.throwsMatchTopology);
+  EXPECT_FALSE(throwsMatchTopology(after));
 }
 
 }  // namespace

@@ -394,11 +394,12 @@ TEST(KnotProgress, AReadingThatContradictsTheThreadsKnotUndoesNothing) {
   const KnotScene s = setup(tightKnot({{1, false}, {1, true}, {1, false}}));
   const KnotObservation square = observe(s, 0);
   ASSERT_EQ(square.knot.knotClass, SurgicalKnotClass::Square);
-  ASSERT_TRUE(square.knot.throwsMatchTopology);
+  ASSERT_TRUE(engine::throwsMatchTopology(square.knot));
+  // The middle throw missed: left, left, in a thread that still ties left, right, left.
   KnotObservation misread = square;
   misread.knot.throws.erase(misread.knot.throws.begin() + 1);
   misread.knot.knotClass = SurgicalKnotClass::Granny;
-  misread.knot.throwsMatchTopology = false;
+  ASSERT_FALSE(engine::throwsMatchTopology(misread.knot));
   misread.knot.loops.resize(2);
   misread.knot.tightness = 30;
   KnotProgress p;
@@ -417,7 +418,7 @@ TEST(KnotProgress, AReadingThatContradictsTheThreadsKnotUndoesNothing) {
   KnotObservation untied = misread;
   untied.knot.topology.determinant = 9;
   untied.knot.topology.signature = 4;
-  untied.knot.throwsMatchTopology = true;
+  ASSERT_TRUE(engine::throwsMatchTopology(untied.knot));
   const std::vector<KnotEvent> e = hold(p, untied, 5.05, 5.05 + kHold);
   EXPECT_EQ(count(e, KnotEventKind::ThrowUndone), 1);
   EXPECT_EQ(count(e, KnotEventKind::KnotClass), 1);
