@@ -33,7 +33,7 @@ runs between the open jaws, so they leave it sideways along +y (lifted or moved 
 drag it, and the tail is pulled back out through the wraps), rise, turn to point down across the
 tail and take it 3.75 mm from its end. Both legs are then pulled apart along x, low over the
 dome, in three 3 s stages; the knot slides down onto the eyelets (34 thread radii after the
-second) and closes on them: tight, 13.5 radii, 0.7 mm from the ring, under 11.7 N at most
+second) and closes on them: tight, 13.2 radii, 0.7 mm from the ring, under 11.6 N at most
 (rupture 17.4 N; tests/exercises/frs_dome_knot/tightened_throw_test.cpp).
 
 The tails cut goes on from the tightened throw's end: the scissors come down across the tail 6 mm
@@ -44,8 +44,9 @@ faults (tests/exercises/frs_dome_knot/tightened_throw_test.cpp plays this script
 
 The air knot goes on from the tightened throw's re-take, at 240 segments, but pulls both legs
 apart and up (stages of 3 and 4 s) instead of low along the dome: the knot is lifted 14 mm above
-the ring and closes there before the loop through the eyelets draws it down (14.5 thread radii,
-11.5 mm from the ring, 10.8 N at most; tests/exercises/frs_dome_knot/air_knot_test.cpp).
+the ring and closes there before the loop through the eyelets draws it down (tight from 32.15 s,
+11.4 mm from the ring, then 24 thread radii held; 10.9 N at most;
+tests/exercises/frs_dome_knot/air_knot_test.cpp).
 
 The long-strand throw (a probe base) is the tightened throw with the thread pulled 25 mm through
 the eyelets, not 5: its tail is 20 mm shorter and its strand 20 mm longer, which the textbook

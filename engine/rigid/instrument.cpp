@@ -131,11 +131,12 @@ JawCapture captureBetweenJaws(const InstrumentDef& def, const InstrumentPose& po
         best.segment = i;
         best.u = cp.u;
         best.distance = cp.distance;
-        // Held where it lies across the jaws' width: the closing faces move it only along their
-        // opening direction (z). Drawn onto the axis, it jumped sideways by up to a jaw radius in
-        // the grasp's first step.
-        const Vec3 local = R.transpose() * (contactCurve(t, i, polyline).position(cp.u) - pose.tip);
-        best.anchor = Vec3(-L + cp.v * L, local.y(), 0);
+        // Held where it lies. Drawn onto the axis, it jumped sideways by up to a jaw radius in the
+        // grasp's first step; drawn onto the faces' middle plane (as free thread is by closing
+        // faces), it jumped across it, and where another driver held the stretch straight the
+        // inextensible thread could not follow: 1.7 kN in one step as the right driver took the
+        // tail's end 4 mm beyond the left's tip, 0.18 mm off its jaws' middle.
+        best.anchor = R.transpose() * (contactCurve(t, i, polyline).position(cp.u) - pose.tip);
       }
     }
   }

@@ -89,6 +89,10 @@ struct Grasp {
   int segment = 0;
   Real u = 0;
   Vec3 anchor = Vec3::Zero();  ///< local frame [m]
+  /// Across the jaw plane (local z), the offsets from p(u) of the thread points a jaw radius
+  /// behind and ahead of it as grasped [m]: the jaw-plane rows keep them, as the anchor keeps the
+  /// point (no snap).
+  std::array<Real, 2> planeOffset{};
   bool active() const { return thread >= 0; }
 };
 

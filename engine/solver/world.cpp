@@ -65,6 +65,16 @@ std::optional<CurveLocation> alongThread(const Thread& t, CurveLocation at, Real
   return at;
 }
 
+// Where the thread point a jaw radius along the thread from a grasp (side -1 behind, +1 ahead)
+// lies across the jaw plane of normal n, from the grasped point; none beyond an end.
+std::optional<std::pair<CurveLocation, Real>> acrossJawPlane(const Thread& t, const Grasp& g, Real jawRadius, Real side,
+                                                             const Vec3& n, bool polyline) {
+  const std::optional<CurveLocation> q = alongThread(t, CurveLocation{g.thread, g.segment, g.u}, side * jawRadius);
+  if (!q) return std::nullopt;
+  const Vec3 p = contactCurve(t, g.segment, polyline).position(g.u);
+  return std::pair{*q, n.dot(contactCurve(t, q->segment, polyline).position(q->u) - p)};
+}
+
 }  // namespace
 
 World::Row World::contactRow(const Contact& c, const CurveLocation& a, const CurveLocation& b, const Vec3& d,
@@ -403,6 +413,12 @@ void World::updateJaws(const std::map<int, Real>& jawBefore) {
     if (c.thread < 0) continue;
     if (s.def.kind == InstrumentKind::NeedleDriver) {
       s.grasp = Grasp{c.thread, c.segment, c.u, c.anchor};
+      const Vec3 normal = s.pose.orientation * Vec3::UnitZ();
+      for (int side = 0; side < 2; ++side) {
+        const auto q = acrossJawPlane(threads_[c.thread], s.grasp, s.def.geometry.jawRadius, 2 * side - 1, normal,
+                                      def_.contact.polyline);
+        if (q) s.grasp.planeOffset[side] = q->second;
+      }
       instrumentEvents_.push_back({time_, InstrumentEventKind::Grasp, id, c.thread, c.segment, c.u, -1});
       continue;
     }
@@ -476,6 +492,9 @@ void World::buildRows(Real h) {
   // (normal to their opening direction z): per side, the point a jaw radius along the thread from
   // the grasp is kept level with it across that plane. A point grasp alone lets the thread pivot
   // there, and jaws turning about their axis sweep through it (0.93 mm deep in the first throw).
+  // The thread is held as it lay when grasped (Grasp::planeOffset), not snapped into the plane:
+  // snapped, a second driver closing on a straight stretch another holds, at an angle to it, asked
+  // of the inextensible stretch a turn it can only make by stretching (455 N in one step).
   planeRows_ = 0;
   for (const auto& [id, s] : instruments_) {
     const Grasp& g = s.grasp;
@@ -483,16 +502,15 @@ void World::buildRows(Real h) {
     const Thread& t = threads_[g.thread];
     const Vec3 normal = nextPose_.at(id).orientation * Vec3::UnitZ();
     const CurveLocation at{g.thread, g.segment, g.u};
-    const Vec3 p = contactCurve(t, g.segment, cs.polyline).position(g.u);
-    for (Real side : {-1.0, 1.0}) {
-      const std::optional<CurveLocation> q = alongThread(t, at, side * s.def.geometry.jawRadius);
+    for (int side = 0; side < 2; ++side) {
+      const auto q = acrossJawPlane(t, g, s.def.geometry.jawRadius, 2 * side - 1, normal, cs.polyline);
       if (!q) continue;
       Row row;
-      row.count = curvePointEntries(t, *q, normal, 1, cs.polyline, row.entries);
+      row.count = curvePointEntries(t, q->first, normal, 1, cs.polyline, row.entries);
       row.count += curvePointEntries(t, at, normal, -1, cs.polyline, row.entries + row.count);
       rows_.push_back(row);
       kind.push_back(RowKind::Bilateral);
-      target.push_back(-normal.dot(contactCurve(t, q->segment, cs.polyline).position(q->u) - p) / h);
+      target.push_back((g.planeOffset[side] - q->second) / h);
       reg.push_back(0);
       friction.push_back(0);
       warm.push_back(0);
@@ -582,6 +600,18 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
   // their jaw-plane rows: a compliance far below any physical one keeps the free block regular.
   const int graspStart = R - 3 * static_cast<int>(graspRows_.size() + needleRows_.size()) - planeRows_;
   for (int i = graspStart; i < R; ++i) problem_.reg(i) = 1e-12 * problem_.W(i, i);
+  // The jaws hold the thread through its surface over about a jaw radius, which stretches as the
+  // thread does: a grasp gives r_j / (E A) a newton (2.9 um for the 3-0). Two grasps on a straight
+  // stretch are dependent through its inextensibility, and held rigid the least mismatch of their
+  // targets (33 nm in a step) read 117 N (Grasp.SecondDriverTakesAHeldThreadAsItLies).
+  for (std::size_t k = 0; k < graspRows_.size(); ++k) {
+    const InstrumentState& s = instruments_.at(graspRows_[k]);
+    const Real compliance = s.def.geometry.jawRadius / threads_[s.grasp.thread].material().axialStiffness();
+    for (int d = 0; d < 3; ++d) {
+      const int i = graspStart + planeRows_ + 3 * static_cast<int>(k) + d;
+      problem_.reg(i) = std::max(problem_.reg(i), compliance / (def.timeStep * def.timeStep));
+    }
+  }
 
   const SolverSettings& s = def.solver;
   const ConstraintSolution sol = s.method == ConstraintSolver::Direct

@@ -116,8 +116,8 @@ TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
     return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
   };
   // A replay is exact: equal to all digits printed when recorded.
-  EXPECT_NEAR(number("turns"), 1.311016, 1e-6);
-  EXPECT_NEAR(number("max_tension"), 0.396375, 1e-6);
+  EXPECT_NEAR(number("turns"), 1.310178, 1e-6);
+  EXPECT_NEAR(number("max_tension"), 0.392944, 1e-6);
   const std::string pathKey = "\"path_length\": {\"left_driver\": ";
   const std::size_t path = json.find(pathKey);
   ASSERT_NE(path, std::string::npos);

@@ -226,5 +226,73 @@ TEST(Grasp, BrokenThreadMovesOrDropsTheGrasp) {
   }
 }
 
+// A thread held along one driver's jaws, then taken 6.5 mm away by a second driver whose jaws lie
+// across it with their plane `tilt` off the thread and their middle `off` from it along their
+// opening direction. Returns the most tension and substeps in the 80 steps after the second
+// closes, and its grasp.
+struct SecondTake {
+  Real tension = 0;
+  int substeps = 0;
+  Real moved = 0;  // of the thread's middle, between the two [m]
+  Grasp grasp;
+};
+SecondTake takeHeldThread(Real tilt, Real off) {
+  World world(test::weightlessWorld());
+  world.createThread(fourCentimetreThread());
+  const int along = world.addInstrument(test::driverAt(Vec3(-0.004, 0, 0), Vec3::UnitX(), Vec3::UnitZ(), 0.16));
+  const Vec3 open(std::sin(tilt), std::cos(tilt), 0);
+  const int across = world.addInstrument(test::driverAt(Vec3(0.0025, 0, 0) + off * open, -Vec3::UnitZ(), open, 0.3));
+  for (int id : {along, across}) {
+    InstrumentPose target = world.instrument(id).pose;
+    target.jaw = 0;
+    world.setInstrumentTarget(id, target);
+    if (id == along)
+      for (int s = 0; s < 10; ++s) world.step();
+  }
+  const Vec3 start = test::threadPoint(world.threads()[0], 20, 0.5);
+  SecondTake out;
+  for (int s = 0; s < 80; ++s) {
+    const StepReport r = world.step();
+    EXPECT_EQ(r.nanCount, 0);
+    EXPECT_FALSE(r.diverged);
+    EXPECT_TRUE(world.breakEvents().empty());
+    out.tension = std::max(out.tension, r.maxTension);
+    out.substeps = std::max(out.substeps, r.substeps);
+  }
+  EXPECT_TRUE(world.instrument(along).grasp.active());
+  out.grasp = world.instrument(across).grasp;
+  EXPECT_TRUE(out.grasp.active());
+  out.moved = (test::threadPoint(world.threads()[0], 20, 0.5) - start).norm();
+  return out;
+}
+
+// The straight, inextensible stretch between the two drivers can neither turn into the second's
+// plane, 0.36 rad off the thread, nor move 0.18 mm across to its jaws' middle: the jaws take the
+// thread as it lies (the point where it is, its offsets across their plane kept), and the two
+// grasps hold it through the thread's own axial compliance over a jaw radius. Snapped into the
+// plane, the step split 15 ways, the tension read 455 N and the thread broke between the jaws;
+// drawn onto the jaws' middle, the right driver taking the tail's end from the left in the knot
+// read 1.7 kN in one step.
+TEST(Grasp, SecondDriverTakesAHeldThreadAsItLies) {
+  const Real tilt = 0.36, off = 0.18e-3;
+  const SecondTake tilted = takeHeldThread(tilt, off), aligned = takeHeldThread(0, 0);
+  std::printf("second driver across a held thread, %.2f rad off its plane and %.2f mm off its middle: anchor z %.3e m, "
+              "offsets %.3e, %.3e m; tension at most %.3e N (%.3e N centred and along it), %d substeps at most; the "
+              "middle moved %.2e m\n",
+              tilt, off * 1e3, tilted.grasp.anchor.z(), tilted.grasp.planeOffset[0], tilted.grasp.planeOffset[1],
+              tilted.tension, aligned.tension, tilted.substeps, tilted.moved);
+  // Taken where it lies: 0.146 mm across the jaws' middle (measured), not drawn onto it.
+  EXPECT_LT(tilted.grasp.anchor.z(), -0.5 * off);
+  // A jaw radius either side, 0.36 rad off the plane: sin(0.36) mm each way, opposite signs.
+  EXPECT_NEAR(std::abs(tilted.grasp.planeOffset[0]), std::sin(tilt) * 1e-3, 2e-5);
+  EXPECT_LT(tilted.grasp.planeOffset[0] * tilted.grasp.planeOffset[1], 0);
+  // Measured 3.0 mN (0.6 uN centred and along it). With the grasps rigid (their compliance 1e-12
+  // of the free block's) the 33 nm by which their targets disagreed in the first step read 117 N.
+  EXPECT_LT(tilted.tension, 0.01);
+  EXPECT_LT(aligned.tension, 0.01);
+  EXPECT_EQ(tilted.substeps, 1);
+  EXPECT_LT(tilted.moved, 1e-5);
+}
+
 }  // namespace
 }  // namespace engine

@@ -16,22 +16,27 @@ namespace {
 // Measured (240 segments, the x86-64-v3 build, targets sampled at the start of each step as the CLI
 // run does): the same first 26.45 s as the tightened throw (tightened_throw_test.cpp), so the same
 // 0.24 r into a shape at 9.84 s. From the re-take the knot reads 282 r, 4.3 mm from the ring; the
-// upward pull lifts it to 14 mm and closes it there: tight (16 r) from 32.15 s (13.1 mm from the
-// ring), 14.5 r at the end, 11.5 mm from the ring (the air-knot distance is 10 r, 1.26 mm), 1.34
-// turns; the tension peaks at 10.8 N (rupture 17.4 N) and is 9.75 N held. Once tight it reads
-// 24.3 r at 33.0 s, for a moment (KnotRules: loose only if read so for 0.5 s). Before a grasp kept
-// the thread's offset across the jaws and the held stretch was shielded from the dome
-// (captureBetweenJaws, World::dropHeldContacts), the second stage took 3 s and ended at 14.3 r;
-// since, the same 3 s pull closes it to 14.4 r and then reads 24.0 r from 32.5 s to the end. So the tightness bound is the measured number with room for rounding,
-// not for a looser knot. About 6 minutes (Release, one core).
+// upward pull lifts it to 14 mm and closes it there: tight (16 r) from 32.15 s, 11.4 mm from the
+// ring at the nearest (the air-knot distance is 10 r, 1.26 mm); then, held, it reads 24.1 r from
+// 33.45 s to the end, 11.8 mm from the ring, 1.38 turns (KnotRules: loose once read so for
+// 0.5 s); the tension peaks at 10.9 N (rupture 17.4 N). The knot has flipped between these two
+// readings with the engine before: it ended at 14.5 r (1.34 turns) until the grasps took the
+// thread as it lies (Grasp), and read 24.0 r from 32.5 s before that, since the held stretch was
+// shielded from the dome. So the bounds are the measured numbers with room for rounding. About 6
+// minutes (Release, one core).
 TEST(FrsDomeKnotAirKnot, TheThrowPulledUpClosesAboveTheRingAndIsScoredAsAnAirKnot) {
   double nearestTight = 1;  // [m] the nearest to the ring a tight knot was read
+  double firstTight = -1, lastLoosened = -1;  // [s]
+  bool wasTight = false;
   test::ScriptedSession session;
   test::playScript(
       "assets/trajectories/frs-dome-knot-air-knot.yaml", session,
-      [&](double, const engine::SurgicalKnotReport& knot) {
-        if (!knot.throws.empty() && knot.tightness <= KnotRules{}.maxTightness)
-          nearestTight = std::min(nearestTight, static_cast<double>(knot.ringDistance));
+      [&](double t, const engine::SurgicalKnotReport& knot) {
+        const bool tight = !knot.throws.empty() && knot.tightness <= KnotRules{}.maxTightness;
+        if (tight) nearestTight = std::min(nearestTight, static_cast<double>(knot.ringDistance));
+        if (tight && firstTight < 0) firstTight = t;
+        if (wasTight && !tight) lastLoosened = t;
+        wasTight = tight;
       },
       240);
   ASSERT_TRUE(session.exercise);
@@ -40,20 +45,22 @@ TEST(FrsDomeKnotAirKnot, TheThrowPulledUpClosesAboveTheRingAndIsScoredAsAnAirKno
   const Metrics m = ex->metrics();
   const ExerciseOutcome o = ex->outcome();
   test::expectPenetrationBelow(session, "air knot", 0.1, 0.25);
-  std::printf("air knot: %.3f turns, tightness %.2f r, %.2f mm from the ring (tight at least %.2f mm), air knot %d; "
-              "tension max %.3f N; score penalty %.0f\n",
+  std::printf("air knot: %.3f turns, tightness %.2f r, %.2f mm from the ring (tight at least %.2f mm, first read tight "
+              "at %.2f s, last read loose again at %.2f s), air knot %d; tension max %.3f N; score penalty %.0f\n",
               o.throws.empty() ? 0.0 : o.throws[0].turns, o.tightness, o.ringDistance * 1e3, nearestTight * 1e3,
-              static_cast<int>(o.airKnot), m.tensionMax, o.score.airKnot);
-  test::expectLeftHalfKnot(o, 1.34, 0.02);
-  EXPECT_TRUE(o.tight);
-  EXPECT_NEAR(o.tightness, 14.5, 0.5);
+              firstTight, lastLoosened, static_cast<int>(o.airKnot), m.tensionMax, o.score.airKnot);
+  test::expectLeftHalfKnot(o, 1.38, 0.02);
+  EXPECT_NEAR(firstTight, 32.15, 0.11);
+  EXPECT_NEAR(lastLoosened, 33.45, 0.11);
+  EXPECT_FALSE(o.tight);
+  EXPECT_NEAR(o.tightness, 24.1, 0.5);
   // Tightened away from the ring, and never drawn down to it: every tight reading at least 8 times
   // the air-knot distance (10 r) from it.
   EXPECT_TRUE(o.airKnot);
-  EXPECT_NEAR(o.ringDistance, 11.5e-3, 0.5e-3);
+  EXPECT_NEAR(o.ringDistance, 11.8e-3, 0.5e-3);
   EXPECT_GT(nearestTight, 8 * 10 * session.radius);
   EXPECT_EQ(o.loops, 0);
-  EXPECT_NEAR(m.tensionMax, 10.8, 0.3);
+  EXPECT_NEAR(m.tensionMax, 10.9, 0.3);
   // The progress says so once, when the knot tightened, and never that it was seated.
   const auto count = [&](KnotEventKind kind) {
     return std::count_if(o.events.begin(), o.events.end(), [&](const KnotEvent& e) { return e.kind == kind; });

@@ -19,22 +19,23 @@ namespace {
 
 // Measured (240 segments: at 120 a knot drawn this tight passes through itself, README "Exercises";
 // the x86-64-v3 build, the targets sampled at the start of each step as the CLI run does): the tuck
-// reads a left double throw of 2.16-2.19 turns from 16.25 to 16.95 s; opening the jaws lets the
-// stiff tail spring and the double loses a wrap, so from 17.0 s on every reading is one left single
-// throw. The jaws take the tail again at 26.1 s and the pull draws the knot from 56 thread radii
-// down onto the eyelets (34.1 r at 32.5 s, under 2.5 N), then closes it there: tight (16 r) from
-// 35.1 s, 13.5 r at the end, 0.7 mm from the ring, 1.41 turns, seated, not an air knot; the tension
-// peaks at 11.7 N (rupture 17.4 N: pulled 1 mm further each way it breaks; 11.2 N before a grasp
-// kept the thread's offset across the jaws, captureBetweenJaws) and eases to 8.1 N
-// held. The strands overlap at most 3.7 um (0.03 r); the thread sinks 29.8 um (0.24 r) into a shape
-// once, at 9.84 s while the tail is wound (into the left driver's shaft, within a step split 6
-// ways; the first throw's spiral at 120 segments sinks 0.10 r), and at most 0.08 r after the
-// hand-over: the steps are redone in halves down to h/32 and the deepest is kept. The bounds are
-// the measured numbers with room for rounding, not for a different knot. The cuts (38.95 and
-// 43.15 s): pieces of 58.75, 23.75 and 67.50 mm; the knot piece relaxes a little once its legs are
-// free and the eyelets' springs pull on the bight alone (1.36 turns, 13.9 r, 0.94 mm from the
-// ring); the scissors feel 0.013 N at most. About 8 minutes (Release, one core).
-constexpr double kDoubleFrom = 16.25, kDoubleTo = 16.95, kHandedOver = 17.0;  // [s]
+// reads a left double throw of 2.16-2.19 turns from 16.30 to 16.95 s (from 16.25 s before the grasps
+// took the thread as it lies); opening the jaws lets the stiff tail spring and the double loses a
+// wrap, so from 17.0 s on every reading is one left single throw.
+// The jaws take the tail again at 26.1 s and the pull draws the knot down onto the eyelets and
+// closes it there: 13.2 r at the end, 0.73 mm from the ring, 1.41 turns, seated, not an air knot;
+// the tension peaks at 11.6 N (rupture 17.4 N: pulled 1 mm further each way it breaks). Along the
+// way, as measured before the grasps took the thread as it lies (Grasp): 34.1 r at 32.5 s under
+// 2.5 N, tight (16 r) from 35.1 s, 8.1 N held at the end. The strands overlap at most 3.7 um (0.03
+// r); the thread sinks 29.9 um (0.24 r) into a shape once, at 9.84 s while the tail is wound (into
+// the left driver's shaft, within a step split 6 ways; the first throw's spiral at 120 segments
+// sinks 0.10 r), and at most 0.08 r after the hand-over: the steps are redone in halves down to
+// h/32 and the deepest is kept. The bounds are the measured numbers with room for rounding, not
+// for a different knot. The cuts (38.95 and 43.15 s): pieces of 58.75, 23.75 and 67.50 mm; the
+// knot piece relaxes a little once its legs are free and the eyelets' springs pull on the bight
+// alone (1.34 turns, 12.8 r, 0.91 mm from the ring); the scissors feel 0.011 N at most. About 8
+// minutes (Release, one core).
+constexpr double kDoubleFrom = 16.30, kDoubleTo = 16.95, kHandedOver = 17.0;  // [s]
 constexpr double kTightened = 37.1;  // the tightened throw's end (its script's end and 0.5 s) [s]
 
 TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsTightenedOnTheEyeletsAndItsTailsCut) {
@@ -48,6 +49,7 @@ TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsTightenedOnTheEyeletsA
         if (t >= kDoubleFrom - 1e-9 && t <= kDoubleTo + 1e-9) {
           ++tuckReadings;
           doubleReadings += one && knot.throws[0].isDouble ? 1 : 0;
+          if (!(one && knot.throws[0].isDouble)) std::printf("tuck reading at %.2f s: not a double\n", t);
         }
         if (t >= kHandedOver - 1e-9) {
           ++laterReadings;
@@ -69,18 +71,18 @@ TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsTightenedOnTheEyeletsA
               doubleReadings, tuckReadings, laterThrows, laterReadings, kTightened,
               tightened.throws.empty() ? 0.0 : tightened.throws[0].turns, tightened.tightness,
               tightened.ringDistance * 1e3, static_cast<int>(tightened.airKnot), m.tensionMax);
-  EXPECT_EQ(tuckReadings, 15);
+  EXPECT_EQ(tuckReadings, 14);
   EXPECT_EQ(doubleReadings, tuckReadings);
   EXPECT_GT(laterReadings, 600);
   EXPECT_EQ(laterThrows, laterReadings);
   // Drawn down onto the eyelets and closed: a half knot through them, tight and seated.
   ASSERT_EQ(tightened.throws.size(), 1u);
   EXPECT_NEAR(tightened.throws[0].turns, 1.41, 0.02);
-  EXPECT_NEAR(tightened.tightness, 13.5, 0.5);
+  EXPECT_NEAR(tightened.tightness, 13.2, 0.5);
   EXPECT_LE(tightened.tightness, KnotRules{}.maxTightness);
   EXPECT_NEAR(tightened.ringDistance, 0.7e-3, 0.2e-3);
   EXPECT_FALSE(tightened.airKnot);
-  EXPECT_NEAR(m.tensionMax, 11.7, 0.3);
+  EXPECT_NEAR(m.tensionMax, 11.6, 0.3);
   EXPECT_EQ(o.loops, 0);
 
   // The cuts: three pieces whose rest lengths add up to the thread's, the knot on the middle one
@@ -109,8 +111,8 @@ TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsTightenedOnTheEyeletsA
   EXPECT_DOUBLE_EQ(o.score.cutBeforeTied, 2 * ex->config().scoring.cutBeforeTied);
   EXPECT_NEAR(pieces[1], 23.75e-3, 1e-9);
   // The knot stays on the eyelets, tight.
-  test::expectLeftHalfKnot(o, 1.36, 0.02);
-  EXPECT_NEAR(o.tightness, 13.9, 0.5);
+  test::expectLeftHalfKnot(o, 1.34, 0.02);
+  EXPECT_NEAR(o.tightness, 12.8, 0.5);
   EXPECT_NEAR(o.ringDistance, 0.94e-3, 0.2e-3);
   EXPECT_TRUE(o.tight);
   EXPECT_FALSE(o.airKnot);
