@@ -521,8 +521,12 @@ void World::buildRows(Real h) {
   // Grasps: three bilateral rows tying the thread point p(u) (the contacts' Bernstein-weight
   // entries) to the jaw point where it ends the step; the target closes the whole error. Swage
   // attachments: the same three rows, to the swage where the needle ends the step.
+  // The jaws hold the thread through its surface over about a jaw radius, which stretches as the
+  // thread does: a grasp gives r_j / (E A) a newton (2.9 um for the 3-0). Two grasps on a straight
+  // stretch are dependent through its inextensibility, and held rigid the least mismatch of their
+  // targets (33 nm in a step) read 117 N (Grasp.SecondDriverTakesAHeldThreadAsItLies).
   graspRows_.clear();
-  auto attach = [&](const Grasp& g, const Vec3& anchor) {
+  auto attach = [&](const Grasp& g, const Vec3& anchor, Real compliance) {
     if (!g.active() || !prepared_[g.thread]) return false;
     const Thread& t = threads_[g.thread];
     const Vec3 p0 = contactCurve(t, g.segment, cs.polyline).position(g.u);
@@ -533,7 +537,7 @@ void World::buildRows(Real h) {
       rows_.push_back(row);
       kind.push_back(RowKind::Bilateral);
       target.push_back((anchor(d) - p0(d)) / h);
-      reg.push_back(0);
+      reg.push_back(compliance / (h * h));
       friction.push_back(0);
       warm.push_back(0);
     }
@@ -541,11 +545,13 @@ void World::buildRows(Real h) {
   };
   for (const auto& [id, s] : instruments_) {
     const InstrumentPose& end = nextPose_.at(id);
-    if (attach(s.grasp, end.tip + end.orientation * s.grasp.anchor)) graspRows_.push_back(id);
+    const Real compliance =
+        s.grasp.active() ? s.def.geometry.jawRadius / threads_[s.grasp.thread].material().axialStiffness() : 0;
+    if (attach(s.grasp, end.tip + end.orientation * s.grasp.anchor, compliance)) graspRows_.push_back(id);
   }
   needleRows_.clear();
   for (const auto& [id, n] : needles_)
-    if (attach(n.attachment, needlePoseAfter(n, nextPose_).toWorld(n.attachment.anchor))) needleRows_.push_back(id);
+    if (attach(n.attachment, needlePoseAfter(n, nextPose_).toWorld(n.attachment.anchor), 0)) needleRows_.push_back(id);
 
   const int R = static_cast<int>(rows_.size());
   problem_.kind = kind;
@@ -599,19 +605,7 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
   // Two instruments holding the same point (or one the swaged end) give dependent rows, with
   // their jaw-plane rows: a compliance far below any physical one keeps the free block regular.
   const int graspStart = R - 3 * static_cast<int>(graspRows_.size() + needleRows_.size()) - planeRows_;
-  for (int i = graspStart; i < R; ++i) problem_.reg(i) = 1e-12 * problem_.W(i, i);
-  // The jaws hold the thread through its surface over about a jaw radius, which stretches as the
-  // thread does: a grasp gives r_j / (E A) a newton (2.9 um for the 3-0). Two grasps on a straight
-  // stretch are dependent through its inextensibility, and held rigid the least mismatch of their
-  // targets (33 nm in a step) read 117 N (Grasp.SecondDriverTakesAHeldThreadAsItLies).
-  for (std::size_t k = 0; k < graspRows_.size(); ++k) {
-    const InstrumentState& s = instruments_.at(graspRows_[k]);
-    const Real compliance = s.def.geometry.jawRadius / threads_[s.grasp.thread].material().axialStiffness();
-    for (int d = 0; d < 3; ++d) {
-      const int i = graspStart + planeRows_ + 3 * static_cast<int>(k) + d;
-      problem_.reg(i) = std::max(problem_.reg(i), compliance / (def.timeStep * def.timeStep));
-    }
-  }
+  for (int i = graspStart; i < R; ++i) problem_.reg(i) = std::max(problem_.reg(i), 1e-12 * problem_.W(i, i));
 
   const SolverSettings& s = def.solver;
   const ConstraintSolution sol = s.method == ConstraintSolver::Direct
