@@ -108,6 +108,14 @@ void logReading(FILE* out, const FrsDomeKnotExercise& ex, double tension, double
                engine::throwsMatchTopology(k) ? "" : " (misread)", k.tightness, k.ringDistance * 1e3, k.ringLinkingNumber,
                k.loops.size(), tension, peak);
   for (int id : ex.instruments()) std::fprintf(out, " %.2f", ex.world().instrument(id).contactForce);
+  // The sprung eyelets: how far each has moved along x from rest, and the gap between them.
+  const std::vector<engine::MountedShape>& mounts = ex.world().mounts();
+  std::fprintf(out, " eyelets");
+  for (const engine::MountedShape& m : mounts)
+    std::fprintf(out, " %+.1f", (ex.world().shapes()[m.shape].pose.position.x() - m.rest.x()) * 1e3);
+  if (mounts.size() == 2)
+    std::fprintf(out, " gap=%.1fmm", (ex.world().shapes()[mounts[1].shape].pose.position -
+                                      ex.world().shapes()[mounts[0].shape].pose.position).norm() * 1e3);
   std::fprintf(out, " deep=%.1f/%.1fum sub=%d\n", deep.thread * 1e6, deep.shape * 1e6, deep.substeps);
 }
 
