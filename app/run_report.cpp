@@ -33,6 +33,7 @@ void writeExercise(JsonWriter& w, const exercises::ExerciseOutcome& o) {
   else
     w.null();
   w.key("threaded").boolean(o.threaded);
+  w.key("eyelet_gap").number(o.eyeletGap);
   w.key("knot").beginObject();
   w.key("class").string(engine::surgicalKnotClassName(o.knotClass));
   w.key("throws").beginArray();

@@ -28,7 +28,8 @@ void drawExercise(const exercises::ExerciseOutcome& o) {
     ImGui::TextColored(bad, "%s", phase);
   else
     ImGui::Text("%s", phase);
-  ImGui::TextDisabled("%s", o.threaded ? "through both eyelets" : "not through both eyelets");
+  ImGui::TextDisabled("%s, %.1f mm apart", o.threaded ? "through both eyelets" : "not through both eyelets",
+                      o.eyeletGap * 1e3);
   ImGui::Text("knot: %s", engine::surgicalKnotClassName(o.knotClass));
   for (std::size_t i = 0; i < o.throws.size(); ++i) {
     const engine::Throw& t = o.throws[i];

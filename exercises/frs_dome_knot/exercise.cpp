@@ -28,6 +28,14 @@ KnotRings ringsOf(const FrsDomeKnotConfig& c, const engine::World& world) {
   return knotRings(poses, radii);
 }
 
+double eyeletGap(const FrsDomeKnotConfig& c, const engine::World& world) {
+  const EyeletDef* a = c.geometry.findEyelet(c.eyelets[0]);  // checked by the config loader
+  const EyeletDef* b = c.geometry.findEyelet(c.eyelets[1]);
+  const engine::Vec3 between =
+      world.shapes()[kEyeletShapes[1]].pose.position - world.shapes()[kEyeletShapes[0]].pose.position;
+  return between.norm() - a->tubeRadius - b->tubeRadius;
+}
+
 // The engine needle of the config's preset, swaged to the thread's last end, the arc in the
 // horizontal plane beyond the end; -1 with `error` when the world cannot take it.
 int addNeedle(const FrsDomeKnotConfig& c, int thread, engine::World& world, std::string& error) {
@@ -141,6 +149,7 @@ ExerciseOutcome FrsDomeKnotExercise::outcome() const {
   o.tightness = k.tightness;
   o.airKnot = progress_.airKnot();
   o.ringDistance = k.ringDistance;
+  o.eyeletGap = eyeletGap(config_, *world_);
   o.loops = progress_.loopsFormed();
   o.tailCuts = progress_.tailCuts();
   o.cutsBeforeTied = progress_.cutsBeforeTied();

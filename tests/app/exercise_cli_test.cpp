@@ -118,6 +118,9 @@ TEST_F(exercise_cli, ShippedRecordingReplaysWithItsMeasuredOutcome) {
   // A replay is exact: equal to all digits printed when recorded.
   EXPECT_NEAR(number("turns"), 1.310178, 1e-6);
   EXPECT_NEAR(number("max_tension"), 0.392944, 1e-6);
+  // The strand stood up from the right eyelet and the tail wound round it draw the eyelets 2.1 mm
+  // together from their 21.78 mm.
+  EXPECT_NEAR(number("eyelet_gap"), 0.019684, 1e-6);
   const std::string pathKey = "\"path_length\": {\"left_driver\": ";
   const std::size_t path = json.find(pathKey);
   ASSERT_NE(path, std::string::npos);

@@ -74,6 +74,10 @@ TEST(FrsDomeKnotExercise, MountedEyeletsCarryTheRestingThread) {
     const engine::Vec3 moved = ex->world().shapes()[m.shape].pose.position - m.rest;
     EXPECT_LT(moved.norm(), 0.74e-6);
   }
+  // The rings face each other across the dome's top (geometry.yaml): their centres 4 mm out along
+  // the 90 mm dome's normal from x = -11 and +11 mm, so 2 (11 + 4 * 11 / 90) mm apart, their
+  // 0.6 mm wires 1.2 mm less; each moved less than 0.74 um.
+  EXPECT_NEAR(ex->outcome().eyeletGap, 2 * 0.011 * (1 + 0.004 / 0.090) - 2 * 0.0006, 2 * 0.74e-6);
 }
 
 // The scissors come down over the left tail 4 cm from the dome axis and close: the engine cuts
