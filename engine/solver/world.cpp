@@ -603,7 +603,8 @@ void World::solveContacts(const WorldDef& def, StepReport& report) {
   const std::vector<std::vector<int>>& rowsOf = responses_.rowsOf;
 
   // Two instruments holding the same point (or one the swaged end) give dependent rows, with
-  // their jaw-plane rows: a compliance far below any physical one keeps the free block regular.
+  // their jaw-plane rows: at least a compliance far below any physical one (on top of the grasps'
+  // own, buildRows) keeps the free block regular.
   const int graspStart = R - 3 * static_cast<int>(graspRows_.size() + needleRows_.size()) - planeRows_;
   for (int i = graspStart; i < R; ++i) problem_.reg(i) = std::max(problem_.reg(i), 1e-12 * problem_.W(i, i));
 

@@ -44,7 +44,8 @@ struct ExerciseOutcome {
   bool airKnot = false;
   double ringDistance = 0;   ///< knot to the ring between the eyelets [m]
   // Between the eyelets' wires along the line of their centres: their centres' distance less both
-  // wire radii [m], 0 when the facing rings touch, as the FRS task draws them (CSV frs_knot_task).
+  // wire radii [m], 0 when the facing rings touch, as the FRS task draws them (CSV frs_knot_task),
+  // below 0 once drawn on past each other (the tightened throw ends at -0.54 mm).
   double eyeletGap = 0;
   int loops = 0;             ///< accidental loops formed
   int tailCuts = 0, cutsBeforeTied = 0, ruptures = 0;
