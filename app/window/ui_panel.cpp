@@ -37,7 +37,7 @@ void drawExercise(const exercises::ExerciseOutcome& o) {
                       t.handedness == engine::Handedness::Right ? "right" : "left", t.turns);
   }
   if (!o.throws.empty())
-    ImGui::TextDisabled("knot radius %.1f r%s%s", o.tightness, o.tight ? ", tight" : "", o.airKnot ? ", in the air" : "");
+    ImGui::TextDisabled("tightness %.1f r%s%s", o.tightness, o.tight ? ", tight" : "", o.airKnot ? ", in the air" : "");
   if (o.loops > 0 || o.ruptures > 0 || o.cutsBeforeTied > 0)
     ImGui::TextColored(bad, "loops %d, breaks %d, cuts before tied %d", o.loops, o.ruptures, o.cutsBeforeTied);
   ImGui::TextDisabled("tails cut %d", o.tailCuts);

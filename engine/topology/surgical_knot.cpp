@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <tuple>
+
+#include <Eigen/Eigenvalues>
 
 #include "engine/topology/writhe.h"
 
@@ -32,8 +35,8 @@ std::vector<Vec3> piece(const std::vector<Vec3>& p, const std::vector<Real>& s, 
   return out;
 }
 
-// Arc-length centroid and the largest distance of a point from it.
-std::pair<Vec3, Real> centroidAndRadius(const std::vector<std::vector<Vec3>>& pieces) {
+// Arc-length centroid.
+Vec3 centroid(const std::vector<std::vector<Vec3>>& pieces) {
   Vec3 c = Vec3::Zero();
   Real length = 0;
   for (const auto& q : pieces)
@@ -42,11 +45,35 @@ std::pair<Vec3, Real> centroidAndRadius(const std::vector<std::vector<Vec3>>& pi
       c += 0.5 * l * (q[i] + q[i - 1]);
       length += l;
     }
-  if (length > 0) c /= length;
-  Real radius = 0;
+  return length > 0 ? Vec3(c / length) : c;
+}
+
+// The direction along which the pieces extend most about their centroid c: the principal axis of
+// their second moment by arc length (a straight segment of length l, midpoint m and span d adds
+// l ((m - c)(m - c)^T + d d^T / 12)), so that it does not depend on how the thread is sampled.
+Vec3 principalDirection(const std::vector<std::vector<Vec3>>& pieces, const Vec3& c) {
+  Mat3 m = Mat3::Zero();
   for (const auto& q : pieces)
-    for (const Vec3& x : q) radius = std::max(radius, (x - c).norm());
-  return {c, radius};
+    for (std::size_t i = 1; i < q.size(); ++i) {
+      const Vec3 d = q[i] - q[i - 1], mid = 0.5 * (q[i] + q[i - 1]) - c;
+      m += d.norm() * (mid * mid.transpose() + d * d.transpose() / 12);
+    }
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(m);
+  return eig.eigenvectors().col(2);  // eigenvalues ascending
+}
+
+// Largest distance of a point of the pieces from the line through c along unit axis a, and the
+// pieces' extent along it.
+std::pair<Real, Real> radiusAndLengthAbout(const std::vector<std::vector<Vec3>>& pieces, const Vec3& c, const Vec3& a) {
+  Real radius = 0, lo = 0, hi = 0;
+  for (const auto& q : pieces)
+    for (const Vec3& x : q) {
+      const Vec3 d = x - c;
+      const Real z = d.dot(a);
+      radius = std::max(radius, (d - z * a).norm());
+      lo = std::min(lo, z), hi = std::max(hi, z);
+    }
+  return {radius, hi - lo};
 }
 
 Real pointSegmentDistance(const Vec3& x, const Vec3& a, const Vec3& b) {
@@ -246,7 +273,8 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     t.isDouble = t.turns >= options.doubleThrowTurns;
     t.crossings = static_cast<int>(groups[k].size());
     t.firstLeg[0] = w.a0, t.firstLeg[1] = w.a1, t.secondLeg[0] = w.b0, t.secondLeg[1] = w.b1;
-    t.center = centroidAndRadius({legA, legB}).first;
+    t.center = centroid({legA, legB});
+    t.axis = principalDirection({legA, legB}, t.center);
     r.throws.push_back(t);
     wraps.push_back(u);
     a0 = std::min(a0, w.a0), a1 = std::max(a1, w.a1), b0 = std::min(b0, w.b0), b1 = std::max(b1, w.b1);
@@ -299,17 +327,20 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     // The writhe of the tightest curl (radius r) builds up over most of its 2 pi r; a shorter
     // build-up is a kink or noise, not a loop.
     if (l.end - l.begin < 4 * options.threadRadius) continue;
-    l.center = inside.empty() ? q[q.size() / 2] : centroidAndRadius({inside}).first;
+    l.center = inside.empty() ? q[q.size() / 2] : centroid({inside});
     r.loops.push_back(l);
   }
 
   if (!r.throws.empty()) {
     const std::vector<std::vector<Vec3>> knotPieces{piece(thread, s, a0, a1), piece(thread, s, b0, b1)};
-    const auto [center, radius] = centroidAndRadius(knotPieces);
+    const Vec3 center = centroid(knotPieces);
     r.knotCenter = center;
-    r.knotRadius = radius;
+    r.knotAxis = r.throws.front().axis;
+    std::tie(r.knotRadius, r.knotLength) = radiusAndLengthAbout(knotPieces, center, r.knotAxis);
     r.knotArcLength = (a1 - a0) + (b1 - b0);
-    r.tightness = radius / options.threadRadius;
+    Real turns = 0;
+    for (const Throw& t : r.throws) turns += t.turns;
+    r.tightness = std::max(r.knotRadius, 0.5 * r.knotLength / turns) / options.threadRadius;
     if (r.hasRing) {
       r.ringDistance = 1e300;
       for (const auto& q : knotPieces)

@@ -30,6 +30,7 @@ struct Throw {
   Real firstLeg[2] = {0, 0};   ///< arc-length range on the leg before the bight [m]
   Real secondLeg[2] = {0, 0};  ///< arc-length range on the leg after it [m]
   Vec3 center = Vec3::Zero();  ///< centroid of the thread in both ranges [m]
+  Vec3 axis = Vec3::UnitX();   ///< its twist's axis: the direction that thread extends most along
 };
 
 enum class SurgicalKnotClass {
@@ -75,9 +76,17 @@ struct SurgicalKnotReport {
   Real bight = 0;              ///< arc length where the legs meet: at the ring, else between the throws [m]
 
   Real knotArcLength = 0;      ///< thread length inside the throws [m]
-  Real knotRadius = 0;         ///< largest distance of that thread from its centroid [m]
+  Real knotRadius = 0;         ///< largest distance of that thread from the knot's axis [m]
+  Real knotLength = 0;         ///< that thread's extent along the axis [m]
   Vec3 knotCenter = Vec3::Zero();
-  Real tightness = 0;          ///< knotRadius / threadRadius: smaller is tighter
+  Vec3 knotAxis = Vec3::UnitX();  ///< through the centroid along the first throw's twist
+  // The larger of knotRadius and half of knotLength per turn of the throws, over the thread radius:
+  // smaller is tighter. Throws tighten by drawing their wraps in across the axis and winding them
+  // round each other along it; how long the knot lies along the axis is set by what it spans, so
+  // it counts per turn: a double drawn across the eyelets' 6.8 mm gap, 8.2 mm long with 2.39 turns,
+  // measures 13.7 (34.2 from its centroid), a half knot's end lying along the strand, 14 mm long
+  // with 1.23 turns, 45.6 (its radius 10.3; tests/engine/topology/data).
+  Real tightness = 0;
   Real ringDistance = 0;       ///< nearest distance from the knot's thread to the ring [m]
   Real centerRingDistance = 0; ///< from the knot's centroid to the ring [m]
   bool airKnot = false;        ///< through the ring, knotted, but not seated on it

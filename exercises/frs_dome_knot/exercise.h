@@ -40,7 +40,7 @@ struct ExerciseOutcome {
   std::vector<engine::Throw> throws;
   engine::SurgicalKnotClass knotClass = engine::SurgicalKnotClass::None;
   bool tight = false;
-  double tightness = 0;      ///< knot radius / thread radius [-]
+  double tightness = 0;      ///< engine::SurgicalKnotReport::tightness [thread radii]
   bool airKnot = false;
   double ringDistance = 0;   ///< knot to the ring between the eyelets [m]
   // Between the eyelets' wires along the line of their centres: their centres' distance less both

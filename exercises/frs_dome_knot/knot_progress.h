@@ -38,9 +38,12 @@ const char* knotPhaseName(KnotPhase p);
 struct KnotRules {
   int requiredThrows = 3;  ///< FRS: a surgeon's knot (a double throw, then a single) and one more throw
   bool firstThrowDouble = true;  ///< the first throw must be a double throw (surgeon's knot)
-  // Tight: knot radius over thread radius at most this. Three throws with touching strands
-  // measure 11.1, the same drawn loose (0.25 mm wrap radius, 2 mm between throws) 28.1
-  // (tests/exercises/frs_dome_knot/knot_progress_test.cpp); 16 is between them.
+  // Tight: the knot's tightness (engine::SurgicalKnotReport::tightness: its radius about its axis
+  // or half its length per turn, in thread radii) at most this. Three throws with touching
+  // strands measure 6.6, the same drawn loose (0.25 mm wrap radius, 2 mm between throws) 26.1
+  // (tests/exercises/frs_dome_knot/knot_progress_test.cpp); from the simulation, a double locked
+  // across the eyelets' gap 13.7, a slack half knot lying along the strand 45.6
+  // (tests/engine/topology/surgical_knot_test.cpp). 16 is between them.
   double maxTightness = 16;
   // A tight knot reads loose again only beyond this: a closed throw pulled on reads 15.3 to 17.5
   // as its strands settle (the air-knot probes, README "Exercises"), which must not tighten it

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -215,6 +217,31 @@ TEST(SurgicalKnot, TightnessFollowsTheWrap) {
   EXPECT_GT(rt.knotArcLength, 2 * 2 * 0.5 * wrap);
 }
 
+// Tightness is measured across the first throw's twist and per turn along it: the same double
+// throw (5 half twists, 2.5 turns of the pair) at 1, 2 and 4 mm pitch lies within its wraps'
+// radius of its axis and 2.5 pitches along it, each widened by the analysis' quarter turn of
+// thread at the twist's ends, where its legs leave it.
+TEST(SurgicalKnot, TightnessIsAcrossTheTwistAndPerTurnAlongIt) {
+  SurgicalKnotDef def = knot({{2, true}});
+  def.wrapRadius = 1.25e-4;
+  for (const Real pitch : {1e-3, 2e-3, 4e-3}) {
+    def.pitch = pitch;
+    const SurgicalKnotCurves c = surgicalKnot(def);
+    const SurgicalKnotReport r = analyzeSurgicalKnot(c.thread, c.ring);
+    SCOPED_TRACE(testing::Message() << "pitch " << pitch);
+    ASSERT_EQ(r.knotClass, SurgicalKnotClass::DoubleThrow);
+    std::printf("double at pitch %.0f mm: %.2f turns, radius %.2f r, length %.2f mm, tightness %.2f r\n", pitch * 1e3,
+                r.throws[0].turns, r.knotRadius / 1.25e-4, r.knotLength * 1e3, r.tightness);
+    EXPECT_GT(std::abs(r.knotAxis.x()), 0.99);  // the throws lie along x (knot_curves.h)
+    const Real quarterTurn = 0.25 * std::hypot(2 * kPi * def.wrapRadius, pitch);
+    EXPECT_GE(r.knotRadius, def.wrapRadius * (1 - 1e-9));
+    EXPECT_LE(r.knotRadius, def.wrapRadius + quarterTurn);
+    EXPECT_GE(r.knotLength, 2.5 * pitch);
+    EXPECT_LE(r.knotLength, 2.5 * pitch + 2 * quarterTurn);
+    EXPECT_DOUBLE_EQ(r.tightness, std::max(r.knotRadius, 0.5 * r.knotLength / r.throws[0].turns) / 1.25e-4);
+  }
+}
+
 // The generated square knot as a thread's initial shape (nodes laid along it by arc length): the
 // thread's own centreline, nodes and Bezier samples, still reads as the same knot on its ring.
 TEST(SurgicalKnot, GeneratedKnotAsAThreadShape) {
@@ -268,19 +295,26 @@ std::vector<Vec3> nodesFromFile(const std::string& path) {
   return nodes;
 }
 
+// The stand-in for the tissue between the FRS dome's top eyelets: a circle of their ring radius
+// round the line joining them (x), at x.
+std::vector<Vec3> eyeletStandIn(Real x) {
+  std::vector<Vec3> ring;
+  for (int k = 0; k < 48; ++k) {
+    const Real a = 2 * kPi * k / 48;
+    ring.emplace_back(x, 0.003 * std::cos(a), 0.0933 + 0.003 * std::sin(a));
+  }
+  return ring;
+}
+
 // A square knot of three throws (left, right, left) pulled until it lies flat, from the simulation
 // (README, "Not done yet": the third throw). Half a second apart the thread's own knot is the same,
 // three trefoils of signature +2 (the strands never pass through each other), but the middle
 // throw's strands, which linked about a turn, then link less than the 0.9 a throw needs, and the
 // reading loses it: the report says so instead of passing the granny of two throws off as the
 // thread's knot.
-// The ring is the stand-in for the tissue between the two eyelets, the nodes' polyline the thread.
+// The ring is eyeletStandIn, the nodes' polyline the thread.
 TEST(SurgicalKnot, FlattenedSquareKnotReadsFewerThrowsThanItTies) {
-  std::vector<Vec3> ring;
-  for (int k = 0; k < 48; ++k) {
-    const Real a = 2 * kPi * k / 48;
-    ring.emplace_back(0.0, 0.003 * std::cos(a), 0.0933 + 0.003 * std::sin(a));
-  }
+  const std::vector<Vec3> ring = eyeletStandIn(0.0);
   const std::string data = "tests/engine/topology/data/third-throw-pulled-";
   const SurgicalKnotReport before = analyzeSurgicalKnot(nodesFromFile(data + "94.0s.txt"), ring);
   const SurgicalKnotReport after = analyzeSurgicalKnot(nodesFromFile(data + "94.5s.txt"), ring);
@@ -295,6 +329,37 @@ TEST(SurgicalKnot, FlattenedSquareKnotReadsFewerThrowsThanItTies) {
   EXPECT_EQ(after.knotClass, SurgicalKnotClass::Granny) << surgicalKnotClassName(after.knotClass);
   EXPECT_EQ(after.throws.size(), 2u);
   EXPECT_FALSE(throwsMatchTopology(after));
+}
+
+// A double first throw from the simulation, drawn down onto the sprung eyelets and locked there
+// (README, "Not done yet": the double locks): 8 mm long across their gap, its wraps on each other.
+TEST(SurgicalKnot, LockedDoubleAcrossTheEyeletsReadsTight) {
+  const std::vector<Vec3> ring = eyeletStandIn(-0.005);  // midway between the eyelets drawn in
+  const SurgicalKnotReport r = analyzeSurgicalKnot(nodesFromFile("tests/engine/topology/data/double-locked-34.4s.txt"), ring);
+  ASSERT_EQ(r.knotClass, SurgicalKnotClass::DoubleThrow);
+  EXPECT_NEAR(r.throws[0].turns, 2.39, 0.01);
+  // Measured (Release): 8.2 mm long along its axis, which runs along the eyelets' line (x), and
+  // 7.07 thread radii across it: half its length per turn, 13.7 r, is its tightness (34.2 from
+  // its centroid), tight by the exercise's 16.
+  EXPECT_GT(std::abs(r.knotAxis.x()), 0.99);
+  EXPECT_NEAR(r.knotLength, 8.20e-3, 0.01e-3);
+  EXPECT_NEAR(r.knotRadius / 1.25e-4, 7.07, 0.02);
+  EXPECT_NEAR(r.tightness, 13.73, 0.02);
+  EXPECT_EQ(std::abs(r.ringLinkingNumber), 1);
+}
+
+// A half knot from the simulation whose tail end lies along the strand, slack (the air-knot
+// trajectory after its hand-over, README "The air knot"): close across its axis (10.3 thread
+// radii) but 14 mm long for its 1.23 turns, so loose: 45.6 (the exercise's tight is 16 and less).
+TEST(SurgicalKnot, SlackHalfKnotLyingAlongTheStrandReadsLoose) {
+  const std::vector<Vec3> ring = eyeletStandIn(0.0);
+  const SurgicalKnotReport r = analyzeSurgicalKnot(nodesFromFile("tests/engine/topology/data/half-knot-slack-20.0s.txt"), ring);
+  ASSERT_EQ(r.knotClass, SurgicalKnotClass::HalfKnot);
+  std::printf("slack half knot: %.2f turns, radius %.2f r, length %.2f mm, tightness %.2f r\n", r.throws[0].turns,
+              r.knotRadius / 1.25e-4, r.knotLength * 1e3, r.tightness);
+  EXPECT_NEAR(r.throws[0].turns, 1.23, 0.01);
+  EXPECT_NEAR(r.knotRadius / 1.25e-4, 10.3, 0.05);
+  EXPECT_NEAR(r.tightness, 45.56, 0.02);
 }
 
 }  // namespace

@@ -15,15 +15,16 @@ namespace {
 
 // Measured (240 segments, the x86-64-v3 build, targets sampled at the start of each step as the CLI
 // run does): the same first 26.45 s as the tightened throw (tightened_throw_test.cpp), so the same
-// 0.24 r into a shape at 9.84 s. From the re-take the knot reads 282 r, 4.3 mm from the ring; the
-// upward pull lifts it to 14 mm and closes it there: tight (16 r) from 32.15 s, 11.4 mm from the
-// ring at the nearest (the air-knot distance is 10 r, 1.26 mm); then, held, it reads 24.1 r from
-// 33.45 s to the end, 11.8 mm from the ring, 1.38 turns (KnotRules: loose once read so for
-// 0.5 s); the tension peaks at 10.9 N (rupture 17.4 N). The knot has flipped between these two
-// readings with the engine before: it ended at 14.5 r (1.34 turns) until the grasps took the
-// thread as it lies (Grasp), and read 24.0 r from 32.5 s before that, since the held stretch was
-// shielded from the dome. So the bounds are the measured numbers with room for rounding. About 6
-// minutes (Release, one core).
+// 0.24 r into a shape at 9.84 s. From the re-take the knot reads 195 r, 4.3 mm from the ring; the
+// upward pull lifts it to 14 mm and closes it there: tight (16 r) from 30.10 s, 11.4 mm from the
+// ring at the nearest (the air-knot distance is 10 r, 1.26 mm); then, held, it reads 16.2 r from
+// 33.45 s to the end, 11.8 mm from the ring, 1.38 turns: still tight, as a tight knot reads loose
+// only beyond KnotRules::looseTightness (20); the tension peaks at 10.9 N (rupture 17.4 N). The
+// knot has flipped between readings with the engine before: it ended at 14.5 r (1.34 turns) until
+// the grasps took the thread as it lies (Grasp), and read 24.0 r from 32.5 s before that, since
+// the held stretch was shielded from the dome (both in the measure before 2026-12-25, the knot's
+// radius from its centroid, in which this ending read 24.1 r and tight from 32.15 s). So the
+// bounds are the measured numbers with room for rounding. About 6 minutes (Release, one core).
 TEST(FrsDomeKnotAirKnot, TheThrowPulledUpClosesAboveTheRingAndIsScoredAsAnAirKnot) {
   double nearestTight = 1;  // [m] the nearest to the ring a tight knot was read
   double firstTight = -1, lastLoosened = -1;  // [s]
@@ -50,10 +51,10 @@ TEST(FrsDomeKnotAirKnot, TheThrowPulledUpClosesAboveTheRingAndIsScoredAsAnAirKno
               o.throws.empty() ? 0.0 : o.throws[0].turns, o.tightness, o.ringDistance * 1e3, nearestTight * 1e3,
               firstTight, lastLoosened, static_cast<int>(o.airKnot), m.tensionMax, o.score.airKnot);
   test::expectLeftHalfKnot(o, 1.38, 0.02);
-  EXPECT_NEAR(firstTight, 32.15, 0.11);
+  EXPECT_NEAR(firstTight, 30.10, 0.11);
   EXPECT_NEAR(lastLoosened, 33.45, 0.11);
-  EXPECT_FALSE(o.tight);
-  EXPECT_NEAR(o.tightness, 24.1, 0.5);
+  EXPECT_TRUE(o.tight);
+  EXPECT_NEAR(o.tightness, 16.2, 0.5);
   // Tightened away from the ring, and never drawn down to it: every tight reading at least 8 times
   // the air-knot distance (10 r) from it.
   EXPECT_TRUE(o.airKnot);

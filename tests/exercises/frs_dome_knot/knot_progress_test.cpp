@@ -98,9 +98,10 @@ std::vector<KnotEvent> hold(KnotProgress& p, KnotObservation o, double from, dou
   return all;
 }
 
-// Measured on these curves (Release): the tight surgeon's knot 11.1 thread radii wide (knot
-// radius 1.39 mm) 0.36 mm from the ring; the loose one (knot_curves defaults: 0.25 mm wrap radius,
-// 1.5 mm pitch, 2 mm between throws) 28.1; the same tight knot 6 mm above the ring 6.01 mm from it.
+// Measured on these curves (Release): the tight surgeon's knot 6.57 thread radii about its axis
+// (knot radius 0.82 mm) 0.36 mm from the ring; the loose one (knot_curves defaults: 0.25 mm wrap
+// radius, 1.5 mm pitch, 2 mm between throws) 26.1; the same tight knot 6 mm above the ring 6.01 mm
+// from it.
 TEST(KnotProgress, SurgeonsKnotSeatedThenBothTailsCutCompletes) {
   const KnotScene s = setup(tightKnot(kSurgeons));
   KnotProgress p;
@@ -114,7 +115,7 @@ TEST(KnotProgress, SurgeonsKnotSeatedThenBothTailsCutCompletes) {
 
   const KnotObservation tied = observe(s, 2.0);
   EXPECT_EQ(std::abs(tied.eyeletLinking[0]), 1);
-  EXPECT_NEAR(tied.knot.tightness, 11.1, 0.1);
+  EXPECT_NEAR(tied.knot.tightness, 6.57, 0.05);
   EXPECT_LT(tied.knot.ringDistance, 0.5e-3);
   // Read, not yet held: nothing changes but the reading.
   EXPECT_TRUE(hold(p, tied, 2.0, 2.0 + kHold - kPeriod).empty());
@@ -156,7 +157,7 @@ TEST(KnotProgress, LooseKnotIsNotTiedAndACutIsAFault) {
   KnotProgress p;
   const KnotObservation o = observe(s, 1.0);
   EXPECT_EQ(o.knot.knotClass, SurgicalKnotClass::Surgeons);
-  EXPECT_NEAR(o.knot.tightness, 28.1, 0.1);
+  EXPECT_NEAR(o.knot.tightness, 26.1, 0.05);
   hold(p, o, 1.0, 2.0);
   EXPECT_EQ(p.acceptedKnot().knotClass, SurgicalKnotClass::Surgeons);
   EXPECT_EQ(p.phase(), KnotPhase::Throwing);

@@ -78,7 +78,7 @@ TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsTightenedOnTheEyeletsA
   // Drawn down onto the eyelets and closed: a half knot through them, tight and seated.
   ASSERT_EQ(tightened.throws.size(), 1u);
   EXPECT_NEAR(tightened.throws[0].turns, 1.41, 0.02);
-  EXPECT_NEAR(tightened.tightness, 13.2, 0.5);
+  EXPECT_NEAR(tightened.tightness, 9.25, 0.5);
   EXPECT_LE(tightened.tightness, KnotRules{}.maxTightness);
   EXPECT_NEAR(tightened.ringDistance, 0.7e-3, 0.2e-3);
   EXPECT_FALSE(tightened.airKnot);
@@ -112,7 +112,7 @@ TEST(FrsDomeKnotTightenedThrow, TheTuckedThrowHandedOverIsTightenedOnTheEyeletsA
   EXPECT_NEAR(pieces[1], 23.75e-3, 1e-9);
   // The knot stays on the eyelets, tight.
   test::expectLeftHalfKnot(o, 1.34, 0.02);
-  EXPECT_NEAR(o.tightness, 12.8, 0.5);
+  EXPECT_NEAR(o.tightness, 9.09, 0.5);
   EXPECT_NEAR(o.ringDistance, 0.94e-3, 0.2e-3);
   EXPECT_TRUE(o.tight);
   EXPECT_FALSE(o.airKnot);
