@@ -335,8 +335,8 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     const std::vector<std::vector<Vec3>> knotPieces{piece(thread, s, a0, a1), piece(thread, s, b0, b1)};
     const Vec3 center = centroid(knotPieces);
     r.knotCenter = center;
-    r.knotAxis = r.throws.front().axis;
-    std::tie(r.knotRadius, r.knotLength) = radiusAndLengthAbout(knotPieces, center, r.knotAxis);
+    // The knot's axis is the first throw's: the later throws wind round it.
+    std::tie(r.knotRadius, r.knotLength) = radiusAndLengthAbout(knotPieces, center, r.throws.front().axis);
     r.knotArcLength = (a1 - a0) + (b1 - b0);
     Real turns = 0;
     for (const Throw& t : r.throws) turns += t.turns;

@@ -76,10 +76,9 @@ struct SurgicalKnotReport {
   Real bight = 0;              ///< arc length where the legs meet: at the ring, else between the throws [m]
 
   Real knotArcLength = 0;      ///< thread length inside the throws [m]
-  Real knotRadius = 0;         ///< largest distance of that thread from the knot's axis [m]
+  Real knotRadius = 0;         ///< largest distance of that thread from the first throw's axis through knotCenter [m]
   Real knotLength = 0;         ///< that thread's extent along the axis [m]
   Vec3 knotCenter = Vec3::Zero();
-  Vec3 knotAxis = Vec3::UnitX();  ///< through the centroid along the first throw's twist
   // The larger of knotRadius and half of knotLength per turn of the throws, over the thread radius:
   // smaller is tighter. Throws tighten by drawing their wraps in across the axis and winding them
   // round each other along it; how long the knot lies along the axis is set by what it spans, so

@@ -232,7 +232,7 @@ TEST(SurgicalKnot, TightnessIsAcrossTheTwistAndPerTurnAlongIt) {
     ASSERT_EQ(r.knotClass, SurgicalKnotClass::DoubleThrow);
     std::printf("double at pitch %.0f mm: %.2f turns, radius %.2f r, length %.2f mm, tightness %.2f r\n", pitch * 1e3,
                 r.throws[0].turns, r.knotRadius / 1.25e-4, r.knotLength * 1e3, r.tightness);
-    EXPECT_GT(std::abs(r.knotAxis.x()), 0.99);  // the throws lie along x (knot_curves.h)
+    EXPECT_GT(std::abs(r.throws[0].axis.x()), 0.99);  // the throws lie along x (knot_curves.h)
     const Real quarterTurn = 0.25 * std::hypot(2 * kPi * def.wrapRadius, pitch);
     EXPECT_GE(r.knotRadius, def.wrapRadius * (1 - 1e-9));
     EXPECT_LE(r.knotRadius, def.wrapRadius + quarterTurn);
@@ -341,7 +341,7 @@ TEST(SurgicalKnot, LockedDoubleAcrossTheEyeletsReadsTight) {
   // Measured (Release): 8.2 mm long along its axis, which runs along the eyelets' line (x), and
   // 7.07 thread radii across it: half its length per turn, 13.7 r, is its tightness (34.2 from
   // its centroid), tight by the exercise's 16.
-  EXPECT_GT(std::abs(r.knotAxis.x()), 0.99);
+  EXPECT_GT(std::abs(r.throws[0].axis.x()), 0.99);
   EXPECT_NEAR(r.knotLength, 8.20e-3, 0.01e-3);
   EXPECT_NEAR(r.knotRadius / 1.25e-4, 7.07, 0.02);
   EXPECT_NEAR(r.tightness, 13.73, 0.02);
