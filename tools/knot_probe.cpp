@@ -103,9 +103,10 @@ void logReading(FILE* out, const FrsDomeKnotExercise& ex, double tension, double
   std::fprintf(out, "%.2f %s n=%zu", ex.world().time(), engine::surgicalKnotClassName(k.knotClass), k.throws.size());
   for (const engine::Throw& t : k.throws)
     std::fprintf(out, " [%c%s %.2f]", t.handedness == engine::Handedness::Left ? 'L' : 'R', t.isDouble ? "D" : "", t.turns);
-  std::fprintf(out, " det=%lld sig=%d%s tight=%.1f ring=%.2fmm link=%d loops=%zu T=%.2f peak=%.2f force",
+  std::fprintf(out, " det=%lld sig=%d%s tight=%.1f ring=%.2fmm seat=%.2fmm link=%d loops=%zu T=%.2f peak=%.2f force",
                static_cast<long long>(k.topology.determinant), k.topology.signature,
-               engine::throwsMatchTopology(k) ? "" : " (misread)", k.tightness, k.ringDistance * 1e3, k.ringLinkingNumber,
+               engine::throwsMatchTopology(k) ? "" : " (misread)", k.tightness, k.ringDistance * 1e3,
+               k.seatDistance * 1e3, k.ringLinkingNumber,
                k.loops.size(), tension, peak);
   for (int id : ex.instruments()) std::fprintf(out, " %.2f", ex.world().instrument(id).contactForce);
   // The sprung eyelets: how far each has moved along x from rest, and the gap between them.
@@ -138,6 +139,12 @@ void writeState(FILE* out, const FrsDomeKnotExercise& ex) {
       const engine::Vec3& x = threads[t].nodes()[i].x;
       std::fprintf(out, "NODE %zu %zu %.5f %.5f %.5f\n", t, i, x.x(), x.y(), x.z());
     }
+  for (const engine::MountedShape& m : ex.world().mounts()) {
+    const engine::Pose& p = ex.world().shapes()[m.shape].pose;
+    const engine::Vec3 axis = p.rotation * engine::Vec3::UnitZ();
+    std::fprintf(out, "MOUNT %d at %.5f %.5f %.5f axis %.4f %.4f %.4f\n", m.shape, p.position.x(), p.position.y(),
+                 p.position.z(), axis.x(), axis.y(), axis.z());
+  }
   for (int id : ex.instruments()) {
     const engine::InstrumentState& s = ex.world().instrument(id);
     const engine::Vec3 axis = s.pose.orientation * engine::Vec3::UnitX();

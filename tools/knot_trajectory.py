@@ -181,15 +181,16 @@ class Track:
                 sys.exit(f"{self.name}: {v:.2f} m/s between {a[0]:.3f} and {b[0]:.3f} s, over {limit} m/s")
 
 
-def wound_first_throw(pull=0.005):
+def wound_first_throw(pull=0.005, grip=0.003):
     """Steps 1-4 of the first throw: the tail wound round the strand, the jaws still in the wraps.
-    `pull` is the thread pulled through the eyelets [m]: what it adds to the strand the tail loses."""
+    `pull` is the thread pulled through the eyelets [m]: what it adds to the strand the tail loses;
+    `grip` is where the left takes the tail, from its end [m]."""
     end = -0.075 + pull          # the left end after the pull (the thread starts 15 cm along x)
     strand = (0.0116, 0.0)       # above the right eyelet: the long strand stands up from it
     rho, turns, z0, z1, period = 0.009, 2.25, 0.112, 0.098, 4.0   # period: s a turn
     swage_z = 0.155
     right = Track("right_driver", (0.082, 0.007, 0.105), jaws_down_holding_wire_along_y(), OPEN)
-    left = Track("left_driver", (end + 0.003, 0.0, 0.105), jaws_down_holding_thread_along(0.0), OPEN)
+    left = Track("left_driver", (end + grip, 0.0, 0.105), jaws_down_holding_thread_along(0.0), OPEN)
     scissors = Track("scissors", (0.0, -0.05, 0.15), jaws_down_holding_thread_along(0.0), OPEN)
     # 1. the needle at mid-arc (the swage 7 mm from the grip in -x and -y), the thread pulled
     right.move(0.5, pos=(0.082, 0.007, 0.0893))
@@ -198,7 +199,7 @@ def wound_first_throw(pull=0.005):
     right.move(0.8, pos=(0.082 + pull, 0.007, 0.0913))
     # 2. the left tail, 3 mm from its end (the tail sags to the eyelet's bottom: 87 mm)
     left.hold(right.t)
-    left.move(0.4, pos=(end + 0.003, 0.0, 0.0865))
+    left.move(0.4, pos=(end + grip, 0.0, 0.0865))
     left.move(0.2, jaw=CLOSED)
     left.move(0.2)
     right.hold(left.t)
@@ -226,19 +227,25 @@ def first_throw():
     return [left, right, scissors]
 
 
+def tucked_first_throw(pull=0.005, grip=0.003):
+    """Steps 1-5: the first throw wound, then tucked: the jaws turned about the tip to point along
+    +x, so that they go on through the wraps, and drawn on through them with the tail's end while
+    the strand is led off (a left double throw while the jaws hold the end)."""
+    left, right, scissors = wound_first_throw(pull, grip)
+    left.move(1.5, q=(1.0, 0.0, 0.0, 0.0))
+    right.hold(left.t)
+    left.move(2.1, pos=(0.0205, -0.009, 0.098))
+    right.move(2.1, pos=(-0.015, 0.007, 0.137))
+    scissors.hold(left.t)
+    return left, right, scissors
+
+
 def retaken_throw(pull=0.005, take=(0.0172, 0.0027, 0.0895), across=0.922):
     """The first throw tucked, handed over and its tail taken again (steps 1-7). `take`: where the
     jaws' tip closes on the tail, 2.2 mm below it 3.75 mm from its end, and `across` the tail's
     heading there [rad] (read from the thread at 19.5 s for the shipped pull, 24 s for 25 mm)."""
-    left, right, scissors = wound_first_throw(pull)
-    # 5. the tuck: the jaws turned about the tip to point along +x, so that they go on through
-    #    the wraps, and drawn on through them with the tail's end while the strand is led off
-    tuck = (0.0205, -0.009, 0.098)
-    left.move(1.5, q=(1.0, 0.0, 0.0, 0.0))
-    right.hold(left.t)
-    left.move(2.1, pos=tuck)
-    right.move(2.1, pos=(-0.015, 0.007, 0.137))
-    scissors.hold(left.t)
+    left, right, scissors = tucked_first_throw(pull)
+    tuck = tuple(left.pos)
     # 6. the hand-over: the jaws let the end go and back out 14 mm, leaving the end through the
     #    wraps (the stiff tail springs and the double throw loses a wrap: a half knot)
     left.move(0.3, jaw=OPEN)
@@ -263,6 +270,157 @@ def retaken_throw(pull=0.005, take=(0.0172, 0.0027, 0.0895), across=0.922):
     left.move(0.2)
     right.hold(left.t)
     return left, right, scissors
+
+
+def handed_over_double(take=(0.0244, -0.0104, 0.0958), heading=-0.36):
+    """The tuck's double throw kept (README, "Not done yet", the double first throw): the thread
+    pulled 0 mm through the eyelets and the tail taken 8 mm from its end, so that the end sticks
+    out 7 mm past the left's tip when the tuck stops. Steps:
+    6. the right lets the needle go (it rests where it is and anchors the strand), rises 15 mm,
+       comes over the end turned to its heading and takes it 4 mm beyond the left's tip (`take`,
+       the jaws' tip 2.2 mm below the tail);
+    7. the left opens only just past the grasp angle, so that its jaws slide out of the wraps
+       (fully open they jam in them and carry the knot along), and backs out 22 mm along -x;
+    8. the left, its jaws still part open (closed on the way they take the strand), rises 20 mm,
+       comes over the resting needle and takes it where the right held it."""
+    left, right, scissors = tucked_first_throw(pull=0.0, grip=0.008)
+    needle = tuple(right.pos)
+    # 6. the end taken by the right beyond the left's tip
+    right.move(0.3, jaw=OPEN)
+    right.move(0.8, pos=along(needle, (0, 0, 1), 0.015))
+    right.move(1.5, pos=along(take, (0, 0, 1), 0.010), q=jaws_down_holding_thread_along(heading))
+    right.move(0.6, pos=take)
+    right.move(0.2, jaw=CLOSED)
+    right.move(0.2)
+    left.hold(right.t)
+    # 7. the left out of the wraps
+    left.move(0.3, jaw=0.2)
+    left.move(3.0, pos=along(left.pos, (-1, 0, 0), 0.022))
+    right.hold(left.t)
+    # 8. the left takes the needle
+    left.move(1.0, pos=along(left.pos, (0, 0, 1), 0.020))
+    left.move(1.5, pos=along(needle, (0, 0, 1), 0.012), q=jaws_down_holding_wire_along_y())
+    left.move(0.3, jaw=OPEN)
+    left.move(0.6, pos=needle)
+    left.move(0.2, jaw=CLOSED)
+    left.move(0.2)
+    for tr in (right, scissors):
+        tr.hold(left.t)
+    return left, right, scissors
+
+
+# 9. the double drawn down onto the eyelets, the hands swapped (the right draws the tail along +x,
+#    the left the strand along -x), low over the dome: it locks with the eyelets still apart
+LOCKING = [(3.0, (-0.045, 0.007, 0.088), (0.040, 0.005, 0.088)),
+           (3.0, (-0.065, 0.007, 0.085), (0.055, 0.004, 0.085))]
+
+
+def locked_double(hold=1.0):
+    """The surgeon's knot's double first throw, tied, handed over and locked on the eyelets (a
+    probe base for the second throw)."""
+    return pulled(handed_over_double(), LOCKING, hold)
+
+
+def wound_second_throw(tracks, turns=1.6, start=None, sink=0.010, strand_x=-0.009):
+    """The second throw on the locked double, as the first throw's winding mirrored in x with the
+    hands swapped (README, "Not done yet", the second throw on the locked double): the left stands
+    the strand up over the knot (the swage 150 mm up, over `strand_x`), the right winds the tail's
+    end round it clockwise seen from above at 9 mm from 112 down to 98 mm, `turns` turns from the
+    angle `start` (None: so that it ends on the trainee's side, -y, going along -x, as the first
+    throw's mirror does), while the swage is lowered `sink` [m] to give the wraps the strand they
+    take up (two legs leaving one knot twist round each other as the tail is wound). Then the tuck:
+    the right's jaws turned about the tip to the orbit's last tangent and drawn on 9 mm through
+    the wraps with the tail's end."""
+    left, right, scissors = tracks
+    rho, z0, z1, period, swage_z = 0.009, 0.112, 0.098, 4.0, 0.150
+    n = int(round(turns * 12))   # twelve moves a turn
+    a0 = (2 * math.pi * n / 12 - math.pi / 2) % (2 * math.pi) if start is None else start
+
+    def orbit(a):
+        return (strand_x + rho * math.cos(a), rho * math.sin(a))
+
+    # the needle's swage sits 7 mm from the left's grip in -x and -y
+    left.move(1.2, pos=(strand_x + 0.007, 0.007, swage_z), stop=False)
+    right.move(1.2, pos=(strand_x + 2 * rho, 0.0, z0), q=jaws_down_holding_thread_along(0.0))
+    n0 = int(round(a0 / (2 * math.pi) * 12))   # round to the start, counter-clockwise outside the orbit
+    for k in range(1, n0 + 1):
+        a = a0 * k / n0
+        right.move(period / 12, pos=(strand_x + 2 * rho * math.cos(a), 2 * rho * math.sin(a), z0),
+                   q=jaws_down_holding_thread_along(a), stop=False)
+    x, y = orbit(a0)
+    right.move(0.8, pos=(x, y, z0), q=jaws_down_holding_thread_along(a0))
+    left.hold(right.t)
+    lz = left.pos[2]
+    for k in range(1, n + 1):
+        a = a0 - 2 * math.pi * k / 12
+        f = k / n
+        x, y = orbit(a)
+        right.move(period / 12, pos=(x, y, z0 + (z1 - z0) * f), q=jaws_down_holding_thread_along(a), stop=(k == n))
+        left.move(period / 12, pos=(left.pos[0], left.pos[1], lz - sink * f), stop=(k == n))
+    # the tuck along the last tangent (clockwise: (sin a, -cos a))
+    a = a0 - 2 * math.pi * n / 12
+    d = (math.sin(a), -math.cos(a), 0.0)
+    right.move(1.5, q=quat(d, (-d[1], d[0], 0.0), (0.0, 0.0, 1.0)))
+    left.hold(right.t)
+    right.move(2.1, pos=along(right.pos, d, rho))
+    for tr in (left, scissors):
+        tr.hold(right.t)
+    return left, right, scissors
+
+
+def second_throw_on_double(turns=1.6, start=None, sink=0.010):
+    return wound_second_throw(locked_double(), turns, start, sink)
+
+
+def let_go_in_the_loop(tracks):
+    """The second throw's end let go inside its loop (README, "Not done yet"): every pull with the
+    right's jaws holding the end in the loop closes the loop round them and loads them. Steps:
+    the strand slackened (the left 8 mm towards the knot and 16 mm down), the right's jaws turned
+    about their tip to point down, opened and lifted 15 mm off the end: the loop stays on the
+    tail with the end through it, and the stiff tail springs away."""
+    left, right, scissors = tracks
+    left.move(1.5, pos=along(left.pos, (-0.008, 0.0, -0.016), 1.0))
+    right.hold(left.t)
+    right.move(1.5, q=jaws_down_holding_thread_along(math.pi))
+    right.move(0.3, jaw=OPEN)
+    right.move(1.5, pos=along(right.pos, (0, 0, 1), 0.015))
+    end = right.t + 0.5
+    for tr in (left, right, scissors):
+        tr.hold(end)
+    return left, right, scissors
+
+
+def retaken_end(tracks, take, heading):
+    """The let-go end taken again outside its loop: the jaws, pointing down across the tail's
+    `heading` [rad], come over `take` (their tip 2.2 mm below the tail, 0.6 mm from its end: taken
+    3.8 mm from it they close on the strand, which the throw twists round the tail there), pause,
+    come down and close."""
+    left, right, scissors = tracks
+    right.move(1.2, pos=along(take, (0, 0, 1), 0.010), q=jaws_down_holding_thread_along(heading))
+    right.move(1.0)
+    right.move(0.6, pos=take)
+    right.move(0.2, jaw=CLOSED)
+    right.move(0.2)
+    for tr in (left, scissors):
+        tr.hold(right.t)
+    return left, right, scissors
+
+
+def second_throw_let_go(turns=1.6, start=None, sink=0.010):
+    return let_go_in_the_loop(second_throw_on_double(turns, start, sink))
+
+
+# the second throw drawn: the needle's strand to +x, the end taken again to -x, low over the dome
+SECOND_ON_DOUBLE_DRAW = [(3.0, (0.022, 0.007, 0.118), (-0.030, -0.015, 0.100)),
+                         (3.0, (0.030, 0.007, 0.112), (-0.040, -0.012, 0.100)),
+                         (3.0, (0.042, 0.007, 0.102), (-0.052, -0.008, 0.096)),
+                         (3.0, (0.050, 0.006, 0.094), (-0.060, -0.005, 0.093))]
+
+
+def second_throw_drawn(take=(-0.01045, -0.0172, 0.0906), heading=-0.48, stages=SECOND_ON_DOUBLE_DRAW, hold=1.0):
+    """The surgeon's knot's first two throws: the second throw on the locked double, its end let go
+    in the loop, taken again outside it and drawn (a probe base; README, "Not done yet")."""
+    return pulled(retaken_end(second_throw_let_go(), take, heading), stages, hold)
 
 
 def pulled(tracks, stages, hold=1.0):
@@ -483,8 +641,9 @@ def second_throw_wrap(behind=0.004):
     left, right, scissors = wrapped_second_throw(behind)
     # 12. the left opens, ready to take the tail
     left.move(0.3, jaw=0.4)
+    end = left.t + 1.0
     for tr in (left, right, scissors):
-        tr.hold(left.t + 1.0)
+        tr.hold(end)
     return [left, right, scissors]
 
 
@@ -509,8 +668,9 @@ def second_throw_take():
     right.hold(left.t)
     left.move(2.0, pos=(left.pos[0], left.pos[1] + 0.020, left.pos[2]))
     right.move(2.0, pos=(right.pos[0], right.pos[1] - 0.015, right.pos[2]))
+    end = left.t + 1.0
     for tr in (left, right, scissors):
-        tr.hold(left.t + 1.0)
+        tr.hold(end)
     return [left, right, scissors]
 
 
@@ -558,6 +718,11 @@ TRAJECTORIES = {
     "second-throw-take": (second_throw_take, "first throw tightened, a second throw's wrap and the tail taken (a probe base)", 240),
     "second-throw": (tied_second_throw, "first throw tightened with a longer strand, then a second throw tied on the left's jaws (a probe base)", 240),
     "third-throw": (tied_third_throw, "square knot tied with a longer strand, then a third throw tied on the left's jaws (a probe base)", 240),
+    "double-first-throw": (handed_over_double, "double first throw handed over, the needle taken by the left (a probe base)", 240),
+    "locked-double": (locked_double, "double first throw handed over and locked on the eyelets (a probe base)", 240),
+    "second-throw-on-double": (second_throw_on_double, "double first throw locked, then a second throw wound on it (a probe base)", 240),
+    "second-throw-let-go": (second_throw_let_go, "double first throw locked, a second throw wound on it and its end let go in the loop (a probe base)", 240),
+    "second-throw-drawn": (second_throw_drawn, "surgeon's knot's first two throws: a second throw on the locked double, taken again and drawn (a probe base)", 240),
     "long-strand-throw": (long_strand_throw, "first throw tightened with a longer strand and a shorter tail (a probe base)", 240),
 }
 

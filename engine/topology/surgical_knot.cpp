@@ -125,7 +125,8 @@ bool throwsMatchTopology(const SurgicalKnotReport& report) {
 }
 
 SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const std::vector<Vec3>& ring,
-                                       const SurgicalKnotOptions& options) {
+                                       const SurgicalKnotOptions& options,
+                                       const std::vector<std::vector<Vec3>>& seats) {
   assert(thread.size() >= 2);
   SurgicalKnotReport r;
   const int n = static_cast<int>(thread.size());
@@ -342,12 +343,16 @@ SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const st
     for (const Throw& t : r.throws) turns += t.turns;
     r.tightness = std::max(r.knotRadius, 0.5 * r.knotLength / turns) / options.threadRadius;
     if (r.hasRing) {
-      r.ringDistance = 1e300;
+      r.ringDistance = r.seatDistance = 1e300;
       for (const auto& q : knotPieces)
-        for (const Vec3& x : q) r.ringDistance = std::min(r.ringDistance, distanceToClosedPolyline(x, ring));
+        for (const Vec3& x : q) {
+          r.ringDistance = std::min(r.ringDistance, distanceToClosedPolyline(x, ring));
+          for (const std::vector<Vec3>& seat : seats) r.seatDistance = std::min(r.seatDistance, distanceToClosedPolyline(x, seat));
+        }
+      r.seatDistance = std::min(r.seatDistance, r.ringDistance);
       r.centerRingDistance = distanceToClosedPolyline(center, ring);
       const Real limit = options.airKnotDistance > 0 ? options.airKnotDistance : 10 * options.threadRadius;
-      r.airKnot = r.ringLinkingNumber != 0 && r.ringDistance > limit;
+      r.airKnot = r.ringLinkingNumber != 0 && r.seatDistance > limit;
     }
   }
   return r;

@@ -54,11 +54,14 @@ struct ThreadLoop {
 struct SurgicalKnotOptions {
   Real threadRadius = 1.25e-4;   ///< [m] (vicryl 3-0)
   Real minThrowTurns = 0.9;      ///< fewer turns: legs lying across each other, no throw
-  Real doubleThrowTurns = 2.0;   ///< a throw winding at least this many turns is a double throw
+  // A throw winding at least this many turns is a double throw. Measured in the FRS dome probes
+  // (README, "Not done yet"): single throws 0.93-1.50 turns, doubles 2.10-2.45 loose and 1.97 drawn
+  // tight (wraps drawn flat link less), so the cut lies between.
+  Real doubleThrowTurns = 1.75;
   // A piece of thread outside the throws that writhes at least this much holds a loop.
   Real loopWrithe = 0.5;
-  // An air knot: the knot's nearest point is farther from the ring than this; 0 for 10 thread
-  // radii [m].
+  // An air knot: the knot's nearest point is farther from the ring and every seat than this; 0 for
+  // 10 thread radii [m].
   Real airKnotDistance = 0;
 };
 
@@ -87,6 +90,7 @@ struct SurgicalKnotReport {
   // with 1.23 turns, 45.6 (its radius 10.3; tests/engine/topology/data).
   Real tightness = 0;
   Real ringDistance = 0;       ///< nearest distance from the knot's thread to the ring [m]
+  Real seatDistance = 0;       ///< the same to the ring or the nearest seat (analyzeSurgicalKnot) [m]
   Real centerRingDistance = 0; ///< from the knot's centroid to the ring [m]
   bool airKnot = false;        ///< through the ring, knotted, but not seated on it
 };
@@ -102,8 +106,11 @@ KnotInvariants throwInvariants(const std::vector<Throw>& throws);
 bool throwsMatchTopology(const SurgicalKnotReport& report);
 
 // The knot in an open thread polyline (e.g. threadCenterline), with the closed polyline of the ring
-// it passes through (empty for none).
+// it passes through (empty for none). `seats` are closed polylines of what else the knot seats on,
+// as on the ring: the eyelets a ring midway between them stands in for, which a knot drawn across
+// their gap touches while it lies off the ring's top (README, "Exercises").
 SurgicalKnotReport analyzeSurgicalKnot(const std::vector<Vec3>& thread, const std::vector<Vec3>& ring,
-                                       const SurgicalKnotOptions& options = {});
+                                       const SurgicalKnotOptions& options = {},
+                                       const std::vector<std::vector<Vec3>>& seats = {});
 
 }  // namespace engine

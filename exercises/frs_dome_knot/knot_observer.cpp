@@ -64,7 +64,9 @@ SutureView observeSuture(const std::vector<std::vector<engine::Vec3>>& pieces, c
       bestLength = length;
     }
   }
-  if (best.piece >= 0) best.knot = engine::analyzeSurgicalKnot(pieces[best.piece], rings.knotRing, options);
+  if (best.piece >= 0)
+    best.knot = engine::analyzeSurgicalKnot(pieces[best.piece], rings.knotRing, options,
+                                            {rings.eyelets[0], rings.eyelets[1]});
   return best;
 }
 

@@ -141,8 +141,9 @@ std::vector<KnotEvent> KnotProgress::update(const KnotObservation& o) {
   }
   if (readTight || !tight) looseSince_.reset();
   if (tight && !tight_) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "tightness %.1f, %.2f mm from the ring", knot_.tightness, knot_.ringDistance * 1e3);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "tightness %.1f, %.2f mm from the ring, %.2f mm from the ring or an eyelet",
+                  knot_.tightness, knot_.ringDistance * 1e3, knot_.seatDistance * 1e3);
     emit(out, t, KnotEventKind::Tightened, buf);
     airKnot_ = knot_.airKnot;
     emit(out, t, airKnot_ ? KnotEventKind::AirKnot : KnotEventKind::Seated);

@@ -190,6 +190,28 @@ TEST(SurgicalKnot, AirKnotAndRingPassage) {
   EXPECT_EQ(c.knotClass, SurgicalKnotClass::Square);
 }
 
+// A knot off the ring but on a seat (as on the eyelets the exercise's ring stands in for between
+// them) is no air knot. The seat is the ring moved up by what the knot was lifted, so the knot lies
+// on it as the seated knot lies on the ring; one 5 cm aside is no seat.
+TEST(SurgicalKnot, KnotOnASeatOffTheRingIsNoAirKnot) {
+  SurgicalKnotDef def = knot({{1, true}, {1, false}});
+  const SurgicalKnotCurves low = surgicalKnot(def);
+  const SurgicalKnotReport seated = analyzeSurgicalKnot(low.thread, low.ring);
+  const Real lift = 1e-2 - def.postHeight;
+  def.postHeight = 1e-2;
+  const SurgicalKnotCurves high = surgicalKnot(def);
+  std::vector<Vec3> seat, aside;
+  for (const Vec3& x : high.ring) seat.push_back(x + Vec3(0, 0, lift)), aside.push_back(x + Vec3(0.05, 0, 0));
+  const SurgicalKnotReport on = analyzeSurgicalKnot(high.thread, high.ring, {}, {aside, seat});
+  EXPECT_FALSE(on.airKnot);
+  EXPECT_GT(on.ringDistance, 0.8 * def.postHeight);
+  std::printf("seated %.4f mm from the ring, lifted %.4f mm from the seat\n", seated.ringDistance * 1e3, on.seatDistance * 1e3);
+  EXPECT_NEAR(on.seatDistance, seated.ringDistance, 1e-6);
+  const SurgicalKnotReport off = analyzeSurgicalKnot(high.thread, high.ring, {}, {aside});
+  EXPECT_TRUE(off.airKnot);
+  EXPECT_EQ(off.seatDistance, off.ringDistance);
+}
+
 // The generated knot is a usable initial thread shape: its strands keep well clear of each other.
 TEST(SurgicalKnot, GeneratedKnotKeepsClearance) {
   SurgicalKnotDef def = knot({{2, true}, {1, false}, {1, true}});
