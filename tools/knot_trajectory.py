@@ -124,6 +124,15 @@ def along(p, d, f):
     return tuple(p[i] + f * d[i] for i in range(3))
 
 
+def closed_on(tr, others, pos):
+    """tr comes down onto pos in 0.6 s and closes its jaws there while the others wait."""
+    tr.move(0.6, pos=pos)
+    tr.move(0.2, jaw=CLOSED)
+    tr.move(0.2)
+    for o in others:
+        o.hold(tr.t)
+
+
 def moved_together(tracks, dt, d):
     """Each track's tip moved by d [m] in dt [s], as one hand."""
     for tr in tracks:
@@ -289,10 +298,7 @@ def handed_over_double(take=(0.0244, -0.0104, 0.0958), heading=-0.36):
     right.move(0.3, jaw=OPEN)
     right.move(0.8, pos=along(needle, (0, 0, 1), 0.015))
     right.move(1.5, pos=along(take, (0, 0, 1), 0.010), q=jaws_down_holding_thread_along(heading))
-    right.move(0.6, pos=take)
-    right.move(0.2, jaw=CLOSED)
-    right.move(0.2)
-    left.hold(right.t)
+    closed_on(right, (left,), take)
     # 7. the left out of the wraps
     left.move(0.3, jaw=0.2)
     left.move(3.0, pos=along(left.pos, (-1, 0, 0), 0.022))
@@ -301,11 +307,7 @@ def handed_over_double(take=(0.0244, -0.0104, 0.0958), heading=-0.36):
     left.move(1.0, pos=along(left.pos, (0, 0, 1), 0.020))
     left.move(1.5, pos=along(needle, (0, 0, 1), 0.012), q=jaws_down_holding_wire_along_y())
     left.move(0.3, jaw=OPEN)
-    left.move(0.6, pos=needle)
-    left.move(0.2, jaw=CLOSED)
-    left.move(0.2)
-    for tr in (right, scissors):
-        tr.hold(left.t)
+    closed_on(left, (right, scissors), needle)
     return left, right, scissors
 
 
@@ -398,11 +400,7 @@ def retaken_end(tracks, take, heading):
     left, right, scissors = tracks
     right.move(1.2, pos=along(take, (0, 0, 1), 0.010), q=jaws_down_holding_thread_along(heading))
     right.move(1.0)
-    right.move(0.6, pos=take)
-    right.move(0.2, jaw=CLOSED)
-    right.move(0.2)
-    for tr in (left, scissors):
-        tr.hold(right.t)
+    closed_on(right, (left, scissors), take)
     return left, right, scissors
 
 
