@@ -11,6 +11,7 @@ scripted trajectories (exercises/trajectory.h).
     python3 tools/knot_trajectory.py long-strand-throw /tmp/long-strand-throw.yaml   (a probe base)
     python3 tools/knot_trajectory.py second-throw /tmp/second-throw.yaml             (a probe base)
     python3 tools/knot_trajectory.py third-throw /tmp/third-throw.yaml               (a probe base)
+    python3 tools/knot_trajectory.py locked-double /tmp/locked-double.yaml           (a probe base; and below)
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
 eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
@@ -60,6 +61,12 @@ knot, then drawn tight on the eyelets with the hands uncrossed.
 The third throw (a probe base) goes on from it with the second's tie mirrored, wound low and small
 for the 69 mm of strand left, and the tail taken by the level jaws pushed along their axis: a
 left-handed throw, a square knot of three throws, loose; drawn to 18 r so far (README).
+
+The surgeon's knot (probe bases, README "Not done yet"): the double first throw kept through the
+hand-over (double-first-throw), drawn down onto the eyelets until it locks across their gap
+(locked-double), a right single wound on it as the first throw's winding mirrored in x with the
+hands swapped (second-throw-on-double), its end let go in the loop (second-throw-let-go), then
+taken again outside it and drawn (second-throw-drawn).
 
 The knot recogniser reads the throw from the thread as it forms; each script is run at the
 segments its file's header gives (120, or 240 to tighten: at 120 a knot drawn tight passes
@@ -323,7 +330,7 @@ def locked_double(hold=1.0):
     return pulled(handed_over_double(), LOCKING, hold)
 
 
-def wound_second_throw(tracks, turns=1.6, start=None, sink=0.010, strand_x=-0.009):
+def wound_second_throw(tracks, turns=1.6, start=None, sink=0.010, strand_x=-0.009, tuck=0.009, swage_dx=0.0):
     """The second throw on the locked double, as the first throw's winding mirrored in x with the
     hands swapped (README, "Not done yet", the second throw on the locked double): the left stands
     the strand up over the knot (the swage 150 mm up, over `strand_x`), the right winds the tail's
@@ -342,7 +349,7 @@ def wound_second_throw(tracks, turns=1.6, start=None, sink=0.010, strand_x=-0.00
         return (strand_x + rho * math.cos(a), rho * math.sin(a))
 
     # the needle's swage sits 7 mm from the left's grip in -x and -y
-    left.move(1.2, pos=(strand_x + 0.007, 0.007, swage_z), stop=False)
+    left.move(1.2, pos=(strand_x + swage_dx + 0.007, 0.007, swage_z), stop=False)
     right.move(1.2, pos=(strand_x + 2 * rho, 0.0, z0), q=jaws_down_holding_thread_along(0.0))
     n0 = int(round(a0 / (2 * math.pi) * 12))   # round to the start, counter-clockwise outside the orbit
     for k in range(1, n0 + 1):
@@ -364,14 +371,14 @@ def wound_second_throw(tracks, turns=1.6, start=None, sink=0.010, strand_x=-0.00
     d = (math.sin(a), -math.cos(a), 0.0)
     right.move(1.5, q=quat(d, (-d[1], d[0], 0.0), (0.0, 0.0, 1.0)))
     left.hold(right.t)
-    right.move(2.1, pos=along(right.pos, d, rho))
+    right.move(2.1 * tuck / rho, pos=along(right.pos, d, tuck))
     for tr in (left, scissors):
         tr.hold(right.t)
     return left, right, scissors
 
 
-def second_throw_on_double(turns=1.6, start=None, sink=0.010):
-    return wound_second_throw(locked_double(), turns, start, sink)
+def second_throw_on_double(turns=1.6, start=None, sink=0.010, tuck=0.009, swage_dx=0.0):
+    return wound_second_throw(locked_double(), turns, start, sink, tuck=tuck, swage_dx=swage_dx)
 
 
 def let_go_in_the_loop(tracks):
