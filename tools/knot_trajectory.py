@@ -330,67 +330,53 @@ def locked_double(hold=1.0):
     return pulled(handed_over_double(), LOCKING, hold)
 
 
-def wound_second_throw(tracks, turns=1.6, start=None, sink=0.010, strand_x=-0.009, tuck=0.009, swage_dx=0.0):
+def wound_second_throw(tracks, turns=1.6, sink=0.010, strand_x=-0.009):
     """The second throw on the locked double, as the first throw's winding mirrored in x with the
     hands swapped (README, "Not done yet", the second throw on the locked double): the left stands
-    the strand up over the knot (the swage 150 mm up, over `strand_x`), the right winds the tail's
-    end round it clockwise seen from above at 9 mm from 112 down to 98 mm, `turns` turns from the
-    angle `start` (None: so that it ends on the trainee's side, -y, going along -x, as the first
-    throw's mirror does), while the swage is lowered `sink` [m] to give the wraps the strand they
-    take up (two legs leaving one knot twist round each other as the tail is wound). Then the tuck:
-    the right's jaws turned about the tip to the orbit's last tangent and drawn on 9 mm through
-    the wraps with the tail's end."""
+    the strand up over the knot (the swage 150 mm up, over `strand_x`), the right brings the tail's
+    end round outside the orbit, counter-clockwise seen from above, to where the winding must start
+    to end on the trainee's side (-y), then winds it round the strand clockwise at 9 mm from 112
+    down to 98 mm, `turns` turns, while the swage is lowered `sink` [m] to give the wraps the
+    strand they take up (two legs leaving one knot twist round each other as the tail is wound).
+    The thread reads the double and a right single (determinant 15) from 44.5 s, the jaws still
+    pointing down with the end."""
     left, right, scissors = tracks
     rho, z0, z1, period, swage_z = 0.009, 0.112, 0.098, 4.0, 0.150
     n = int(round(turns * 12))   # twelve moves a turn
-    a0 = (2 * math.pi * n / 12 - math.pi / 2) % (2 * math.pi) if start is None else start
+    a0 = (2 * math.pi * n / 12 - math.pi / 2) % (2 * math.pi)
 
-    def orbit(a):
-        return (strand_x + rho * math.cos(a), rho * math.sin(a))
+    def orbit(a, r=rho):
+        return (strand_x + r * math.cos(a), r * math.sin(a))
 
     # the needle's swage sits 7 mm from the left's grip in -x and -y
-    left.move(1.2, pos=(strand_x + swage_dx + 0.007, 0.007, swage_z), stop=False)
-    right.move(1.2, pos=(strand_x + 2 * rho, 0.0, z0), q=jaws_down_holding_thread_along(0.0))
-    n0 = int(round(a0 / (2 * math.pi) * 12))   # round to the start, counter-clockwise outside the orbit
+    left.move(1.2, pos=(strand_x + 0.007, 0.007, swage_z), stop=False)
+    right.move(1.2, pos=orbit(0.0, 2 * rho) + (z0,), q=jaws_down_holding_thread_along(0.0))
+    n0 = int(round(a0 / (2 * math.pi) * 12))
     for k in range(1, n0 + 1):
         a = a0 * k / n0
-        right.move(period / 12, pos=(strand_x + 2 * rho * math.cos(a), 2 * rho * math.sin(a), z0),
-                   q=jaws_down_holding_thread_along(a), stop=False)
-    x, y = orbit(a0)
-    right.move(0.8, pos=(x, y, z0), q=jaws_down_holding_thread_along(a0))
+        right.move(period / 12, pos=orbit(a, 2 * rho) + (z0,), q=jaws_down_holding_thread_along(a), stop=False)
+    right.move(0.8, pos=orbit(a0) + (z0,), q=jaws_down_holding_thread_along(a0))
     left.hold(right.t)
     lz = left.pos[2]
     for k in range(1, n + 1):
         a = a0 - 2 * math.pi * k / 12
         f = k / n
-        x, y = orbit(a)
-        right.move(period / 12, pos=(x, y, z0 + (z1 - z0) * f), q=jaws_down_holding_thread_along(a), stop=(k == n))
+        right.move(period / 12, pos=orbit(a) + (z0 + (z1 - z0) * f,), q=jaws_down_holding_thread_along(a), stop=(k == n))
         left.move(period / 12, pos=(left.pos[0], left.pos[1], lz - sink * f), stop=(k == n))
-    # the tuck along the last tangent (clockwise: (sin a, -cos a))
-    a = a0 - 2 * math.pi * n / 12
-    d = (math.sin(a), -math.cos(a), 0.0)
-    right.move(1.5, q=quat(d, (-d[1], d[0], 0.0), (0.0, 0.0, 1.0)))
-    left.hold(right.t)
-    right.move(2.1 * tuck / rho, pos=along(right.pos, d, tuck))
-    for tr in (left, scissors):
-        tr.hold(right.t)
+    scissors.hold(right.t)
     return left, right, scissors
 
 
-def second_throw_on_double(turns=1.6, start=None, sink=0.010, tuck=0.009, swage_dx=0.0):
-    return wound_second_throw(locked_double(), turns, start, sink, tuck=tuck, swage_dx=swage_dx)
-
-
 def let_go_in_the_loop(tracks):
-    """The second throw's end let go inside its loop (README, "Not done yet"): every pull with the
-    right's jaws holding the end in the loop closes the loop round them and loads them. Steps:
-    the strand slackened (the left 8 mm towards the knot and 16 mm down), the right's jaws turned
-    about their tip to point down, opened and lifted 15 mm off the end: the loop stays on the
-    tail with the end through it, and the stiff tail springs away."""
+    """The second throw's end let go inside its loop, the jaws still pointing down as they wound
+    it (README, "Not done yet"; every pull with the jaws holding the end in the loop closes the
+    loop round them and loads them, and the first throw's tuck, the jaws turned to point along the
+    orbit's tangent, puts the driver's shaft through the loop so that the end springs out of it
+    when let go): the strand slackened (the left 8 mm towards the knot and 16 mm down), the jaws
+    opened and lifted 15 mm off the end. The loop stays on the tail with the end through it."""
     left, right, scissors = tracks
     left.move(1.5, pos=along(left.pos, (-0.008, 0.0, -0.016), 1.0))
     right.hold(left.t)
-    right.move(1.5, q=jaws_down_holding_thread_along(math.pi))
     right.move(0.3, jaw=OPEN)
     right.move(1.5, pos=along(right.pos, (0, 0, 1), 0.015))
     end = right.t + 0.5
@@ -401,9 +387,8 @@ def let_go_in_the_loop(tracks):
 
 def retaken_end(tracks, take, heading):
     """The let-go end taken again outside its loop: the jaws, pointing down across the tail's
-    `heading` [rad], come over `take` (their tip 2.2 mm below the tail, 0.6 mm from its end: taken
-    3.8 mm from it they close on the strand, which the throw twists round the tail there), pause,
-    come down and close."""
+    `heading` [rad], come over `take` (their tip 2.2 mm below the tail near its end), pause, come
+    down and close."""
     left, right, scissors = tracks
     right.move(1.2, pos=along(take, (0, 0, 1), 0.010), q=jaws_down_holding_thread_along(heading))
     right.move(1.0)
@@ -411,8 +396,8 @@ def retaken_end(tracks, take, heading):
     return left, right, scissors
 
 
-def second_throw_let_go(turns=1.6, start=None, sink=0.010):
-    return let_go_in_the_loop(second_throw_on_double(turns, start, sink))
+def second_throw_let_go():
+    return let_go_in_the_loop(wound_second_throw(locked_double()))
 
 
 # the second throw drawn: the needle's strand to +x, the end taken again to -x, low over the dome
@@ -725,7 +710,7 @@ TRAJECTORIES = {
     "third-throw": (tied_third_throw, "square knot tied with a longer strand, then a third throw tied on the left's jaws (a probe base)", 240),
     "double-first-throw": (handed_over_double, "double first throw handed over, the needle taken by the left (a probe base)", 240),
     "locked-double": (locked_double, "double first throw handed over and locked on the eyelets (a probe base)", 240),
-    "second-throw-on-double": (second_throw_on_double, "double first throw locked, then a second throw wound on it (a probe base)", 240),
+    "second-throw-on-double": (lambda: wound_second_throw(locked_double()), "double first throw locked, then a second throw wound on it (a probe base)", 240),
     "second-throw-let-go": (second_throw_let_go, "double first throw locked, a second throw wound on it and its end let go in the loop (a probe base)", 240),
     "second-throw-drawn": (second_throw_drawn, "surgeon's knot's first two throws: a second throw on the locked double, taken again and drawn (a probe base)", 240),
     "long-strand-throw": (long_strand_throw, "first throw tightened with a longer strand and a shorter tail (a probe base)", 240),
