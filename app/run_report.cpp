@@ -49,6 +49,7 @@ void writeExercise(JsonWriter& w, const exercises::ExerciseOutcome& o) {
   w.key("tightness").number(o.tightness);
   w.key("air_knot").boolean(o.airKnot);
   w.key("ring_distance").number(o.ringDistance);
+  w.key("seat_distance").number(o.seatDistance);
   w.key("loops").integer(o.loops);
   w.endObject();
   w.key("tail_cuts").integer(o.tailCuts);

@@ -149,6 +149,7 @@ ExerciseOutcome FrsDomeKnotExercise::outcome() const {
   o.tightness = k.tightness;
   o.airKnot = progress_.airKnot();
   o.ringDistance = k.ringDistance;
+  o.seatDistance = k.seatDistance;
   o.eyeletGap = eyeletGap(config_, *world_);
   o.loops = progress_.loopsFormed();
   o.tailCuts = progress_.tailCuts();

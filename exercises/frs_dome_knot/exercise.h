@@ -43,6 +43,7 @@ struct ExerciseOutcome {
   double tightness = 0;      ///< engine::SurgicalKnotReport::tightness [thread radii]
   bool airKnot = false;
   double ringDistance = 0;   ///< knot to the ring between the eyelets [m]
+  double seatDistance = 0;   ///< knot to that ring or an eyelet, what the air knot is judged by [m]
   // Between the eyelets' wires along the line of their centres: their centres' distance less both
   // wire radii [m], 0 when the facing rings touch, as the FRS task draws them (CSV frs_knot_task),
   // below 0 once drawn on past each other (the tightened throw ends at -0.54 mm).
