@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -368,6 +369,38 @@ TEST(SurgicalKnot, LockedDoubleAcrossTheEyeletsReadsTight) {
   EXPECT_NEAR(r.knotRadius / 1.25e-4, 7.07, 0.02);
   EXPECT_NEAR(r.tightness, 13.73, 0.02);
   EXPECT_EQ(std::abs(r.ringLinkingNumber), 1);
+}
+
+// A circle of 48 points about `axis` (unit) through `center`.
+std::vector<Vec3> circle(const Vec3& center, const Vec3& axis, Real radius) {
+  const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+  std::vector<Vec3> c;
+  for (int k = 0; k < 48; ++k) c.push_back(center + radius * (std::cos(2 * kPi * k / 48) * u + std::sin(2 * kPi * k / 48) * v));
+  return c;
+}
+
+// The surgeon's knot's first two throws from the simulation, standing on the sprung eyelets held
+// 6.8 mm apart by the locked double (tools/knot_trajectory.py second-throw-let-go at 50 s, the
+// eyelets' poses in the file's header). The ring between the eyelets, as the exercise builds it,
+// is 1.6 mm from the knot, beyond the 10 thread radii of a seated knot; the knot lies on an
+// eyelet's wire: the thread's radius and the wire's, 0.725 mm, from its centreline.
+TEST(SurgicalKnot, TwoThrowsOnTheEyeletsAreSeatedOnThem) {
+  const Vec3 c0(-0.00354, 0.00007, 0.09403), c1(0.00324, -0.00031, 0.09345);
+  const std::vector<std::vector<Vec3>> eyelets{circle(c0, Vec3(0.9925, 0, 0.1222).normalized(), 0.003),
+                                               circle(c1, Vec3(0.9925, 0, -0.1222).normalized(), 0.003)};
+  const std::vector<Vec3> ring = circle(0.5 * (c0 + c1), (c1 - c0).normalized(), 0.003);
+  const std::vector<Vec3> nodes = nodesFromFile("tests/engine/topology/data/surgeons-two-throws-50.0s.txt");
+  const SurgicalKnotReport alone = analyzeSurgicalKnot(nodes, ring);
+  const SurgicalKnotReport r = analyzeSurgicalKnot(nodes, ring, {}, eyelets);
+  std::printf("two throws on the eyelets: %.2f mm from the ring, %.3f mm from an eyelet\n", r.ringDistance * 1e3,
+              r.seatDistance * 1e3);
+  ASSERT_EQ(r.knotClass, SurgicalKnotClass::Surgeons) << surgicalKnotClassName(r.knotClass);
+  EXPECT_EQ(r.topology.determinant, 15);
+  EXPECT_EQ(std::abs(r.ringLinkingNumber), 1);
+  EXPECT_GT(r.ringDistance, 10 * 1.25e-4);
+  EXPECT_TRUE(alone.airKnot);
+  EXPECT_FALSE(r.airKnot);
+  EXPECT_NEAR(r.seatDistance, 0.725e-3, 0.03e-3);
 }
 
 // A half knot from the simulation whose tail end lies along the strand, slack (the air-knot
