@@ -401,15 +401,17 @@ def second_throw_let_go():
 
 
 # the second throw drawn: the needle's strand to +x, the end taken again to -x, low over the dome
+# (the twelfth session's draw, whose end lay at (-11, -17, 92) mm when taken)
 SECOND_ON_DOUBLE_DRAW = [(3.0, (0.022, 0.007, 0.118), (-0.030, -0.015, 0.100)),
                          (3.0, (0.030, 0.007, 0.112), (-0.040, -0.012, 0.100)),
                          (3.0, (0.042, 0.007, 0.102), (-0.052, -0.008, 0.096)),
                          (3.0, (0.050, 0.006, 0.094), (-0.060, -0.005, 0.093))]
 
 
-def second_throw_drawn(take=(-0.01045, -0.0172, 0.0906), heading=-0.48, stages=SECOND_ON_DOUBLE_DRAW, hold=1.0):
+def second_throw_drawn(take=(-0.00987, -0.00660, 0.09220), heading=1.67, stages=SECOND_ON_DOUBLE_DRAW, hold=1.0):
     """The surgeon's knot's first two throws: the second throw on the locked double, its end let go
-    in the loop, taken again outside it and drawn (a probe base; README, "Not done yet")."""
+    in the loop, taken again 0.25 mm from its end (segment 0, 52.20 s) and drawn (a probe base;
+    README, "Not done yet": the single is lost at 57 s as the end leaves the loop along the strand)."""
     return pulled(retaken_end(second_throw_let_go(), take, heading), stages, hold)
 
 
