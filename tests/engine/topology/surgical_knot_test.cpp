@@ -320,14 +320,15 @@ std::vector<Vec3> nodesFromFile(const std::string& path) {
 
 // The stand-in for the tissue between the FRS dome's top eyelets: a circle of their ring radius
 // round the line joining them (x), at x.
-std::vector<Vec3> eyeletStandIn(Real x) {
-  std::vector<Vec3> ring;
-  for (int k = 0; k < 48; ++k) {
-    const Real a = 2 * kPi * k / 48;
-    ring.emplace_back(x, 0.003 * std::cos(a), 0.0933 + 0.003 * std::sin(a));
-  }
-  return ring;
+// A circle of 48 points about `axis` (unit) through `center`.
+std::vector<Vec3> circle(const Vec3& center, const Vec3& axis, Real radius) {
+  const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+  std::vector<Vec3> c;
+  for (int k = 0; k < 48; ++k) c.push_back(center + radius * (std::cos(2 * kPi * k / 48) * u + std::sin(2 * kPi * k / 48) * v));
+  return c;
 }
+
+std::vector<Vec3> eyeletStandIn(Real x) { return circle(Vec3(x, 0, 0.0933), Vec3::UnitX(), 0.003); }
 
 // A square knot of three throws (left, right, left) pulled until it lies flat, from the simulation
 // (README, "Not done yet": the third throw). Half a second apart the thread's own knot is the same,
@@ -369,14 +370,6 @@ TEST(SurgicalKnot, LockedDoubleAcrossTheEyeletsReadsTight) {
   EXPECT_NEAR(r.knotRadius / 1.25e-4, 7.07, 0.02);
   EXPECT_NEAR(r.tightness, 13.73, 0.02);
   EXPECT_EQ(std::abs(r.ringLinkingNumber), 1);
-}
-
-// A circle of 48 points about `axis` (unit) through `center`.
-std::vector<Vec3> circle(const Vec3& center, const Vec3& axis, Real radius) {
-  const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
-  std::vector<Vec3> c;
-  for (int k = 0; k < 48; ++k) c.push_back(center + radius * (std::cos(2 * kPi * k / 48) * u + std::sin(2 * kPi * k / 48) * v));
-  return c;
 }
 
 // The surgeon's knot's first two throws from the simulation, standing on the sprung eyelets held
