@@ -367,15 +367,16 @@ def wound_second_throw(tracks, turns=1.6, sink=0.010, strand_x=-0.009):
     return left, right, scissors
 
 
-def let_go_in_the_loop(tracks):
+def let_go_in_the_loop(tracks, slack=(-0.008, 0.0, -0.016)):
     """The second throw's end let go inside its loop, the jaws still pointing down as they wound
     it (README, "Not done yet"; every pull with the jaws holding the end in the loop closes the
     loop round them and loads them, and the first throw's tuck, the jaws turned to point along the
     orbit's tangent, puts the driver's shaft through the loop so that the end springs out of it
     when let go): the strand slackened (the left 8 mm towards the knot and 16 mm down), the jaws
-    opened and lifted 15 mm off the end. The loop stays on the tail with the end through it."""
+    opened and lifted 15 mm off the end. The loop stays on the tail with the end through it.
+    `slack`: the left's move [m]."""
     left, right, scissors = tracks
-    left.move(1.5, pos=along(left.pos, (-0.008, 0.0, -0.016), 1.0))
+    left.move(1.5, pos=along(left.pos, slack, 1.0))
     right.hold(left.t)
     right.move(0.3, jaw=OPEN)
     right.move(1.5, pos=along(right.pos, (0, 0, 1), 0.015))
