@@ -11,7 +11,7 @@ scripted trajectories (exercises/trajectory.h).
     python3 tools/knot_trajectory.py long-strand-throw /tmp/long-strand-throw.yaml   (a probe base)
     python3 tools/knot_trajectory.py second-throw /tmp/second-throw.yaml             (a probe base)
     python3 tools/knot_trajectory.py third-throw /tmp/third-throw.yaml               (a probe base)
-    python3 tools/knot_trajectory.py locked-double /tmp/locked-double.yaml           (a probe base; and below)
+    python3 tools/knot_trajectory.py locked-double /tmp/locked-double.yaml           (a probe base; more below)
 
 The right needle driver takes the SH-1 needle at mid-arc and pulls the thread 5 mm through the
 eyelets, the left driver takes the left tail 3 mm from its end, the right driver stands the long
@@ -281,10 +281,7 @@ def retaken_throw(pull=0.005, take=(0.0172, 0.0027, 0.0895), across=0.922):
     left.move(1.0)
     left.move(1.0, q=jaws_down_holding_thread_along(across))
     left.move(1.2, pos=(take[0], take[1], take[2] + 0.010))
-    left.move(0.6, pos=take)
-    left.move(0.2, jaw=CLOSED)
-    left.move(0.2)
-    right.hold(left.t)
+    closed_on(left, (right,), take)
     return left, right, scissors
 
 
